@@ -1,0 +1,730 @@
+/* segremix.h - v0.1.0 - particle-size segregation and diffusive remixing in a column
+   SPDX-License-Identifier: MIT OR Unlicense   (licence text at the end of this file)
+
+   WHAT IT DOES
+     segremix advances the small-particle volume fraction phi(z,t) in one column of a
+     shallow granular avalanche by one host time step, following Gray & Chugunov (2006),
+     "Particle-size segregation and diffusive remixing in shallow granular avalanches",
+     J. Fluid Mech. 569. The host code (a Savage-Hutter / shallow-water solver) does the
+     horizontal transport; segremix does the vertical segregation, remixing and the
+     sigma-coordinate remap, column by column. It is one C99 header (also valid C++),
+     uses libm only, never allocates, and keeps no global state.
+
+   THE EQUATION (any consistent units; index 0 is the base)
+       d(phi)/dt + d/dz [ w phi - S phi (1 - phi) - D d(phi)/dz ] = 0,    0 < z < h,
+     with zero total flux at z = 0 and z = h (eq. 2.24 of the paper). phi in [0,1] is the
+     small-particle fraction, S >= 0 the segregation velocity (small grains sink), D >= 0 the
+     remixing diffusivity, w an optional velocity through the layer faces that a
+     sigma-coordinate host supplies. With h = 1, S = S_r, D = D_r this is the paper's (5.3);
+     its steady state (3.4) has the length scale z0 = D/(S h) (in units of h).
+
+   HOW TO USE IT
+     In exactly one C or C++ file:
+         #define SEGREMIX_IMPLEMENTATION
+         #include "segremix.h"
+     Everywhere else just #include "segremix.h".
+
+   TEN LINES
+         segremix_params p = segremix_params_default(1.0, 0.1);   (S = 1, D = 0.1)
+         enum { NZ = 100 };
+         double phi[NZ];
+         void *work = malloc(segremix_work_size(NZ));
+         int k, n, rc = SEGREMIX_OK;
+         for (k = 0; k < NZ; k++) phi[k] = 0.55;                  (homogeneous start)
+         for (n = 0; n < 2000 && rc == SEGREMIX_OK; n++)            (to t = 2)
+             rc = segremix_step(&p, NZ, 1.0, 1e-3, phi, NULL, work);
+         if (rc != SEGREMIX_OK) fprintf(stderr, "%s\n", segremix_result_string(rc));
+         free(work);
+
+   CONFIGURATION MACROS (define before including the implementation)
+     SEGREMIX_IMPLEMENTATION  compile the implementation in this translation unit
+     SEGREMIX_STATIC          make every function static (SEGREMIX_DEF) for a private copy
+     SEGREMIX_DEF             storage class of the API functions (default extern)
+     SEGREMIX_ASSERT(x)       internal invariants only (default assert); bad input is a code
+     SEGREMIX_PHI_TOL         how far outside [0,1] an input phi may lie and still be taken
+                              as 0 or 1, for a host's round-off (default 1e-10)
+     SEGREMIX_NO_ORDER2       leave out the second-order scheme (params.order = 2)
+     SEGREMIX_NO_EXACT        leave out the paper's exact solutions
+     SEGREMIX_NO_HOST         leave out the host helpers (profiles, face fluxes)
+     SEGREMIX_NO_COLUMNS      leave out the many-column step
+     SEGREMIX_EXP, SEGREMIX_LOG, SEGREMIX_LOG1P, SEGREMIX_EXPM1, SEGREMIX_SQRT,
+     SEGREMIX_FABS, SEGREMIX_CEIL, SEGREMIX_COS
+                              replacements for the libm functions used
+
+   THE SCHEME (order 1, the default)
+     The column has nz uniform layers of thickness dz = h/nz. One call to segremix_step:
+     1. Remap (only when w is given): the host's intermediate layers, of thickness
+        dz + dt (w[k+1] - w[k]), are averaged exactly onto the uniform layers (the
+        conservative remap of piecewise-constant data; any dt, bounded, O(nz)).
+     2. n = ceil(S dt / (courant dz)) sub-steps of tau = dt/n, each an explicit Godunov
+        step of the segregation flux f = -S phi (1 - phi) (exact Riemann solution at each
+        interior face, zero flux at base and surface; monotone for courant <= 1), followed
+        by a backward-Euler (L-stable) diffusion step. The diffusion is solved for the face
+        fluxes rather than for phi, by a Thomas sweep whose pivots are built once per call,
+        so that mass is conserved to round-off however large D tau/dz^2 is (a plain Thomas
+        solve for phi loses mass in proportion to that number). D == 0 skips the solve.
+     3. Stiff calls. If S dt/h >= params.relax_after (default 8) the column is set to the
+        exact cell averages of the steady state (3.4) with its own mean: every initial
+        state has then relaxed to within e^{-8 pi} (diffusive decay) or has finished
+        segregating (D = 0 needs at most 2h/S). If more than params.max_substeps sub-steps
+        (default 64) would be needed, max_substeps are done and the rest of the step is an
+        exponential relaxation towards that steady state, phi <- phi_s + theta (phi - phi_s)
+        with theta = exp(-(pi S/h + pi^2 D/h^2) t_rest). The work of one call is therefore
+        capped at max_substeps flux passes and tridiagonal solves plus O(nz).
+     Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
+     0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
+     for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
+     Order 2 (params.order = 2) is described at segremix_params.
+
+   THREADS
+     Every function is reentrant: columns may be stepped from many threads at once, each
+     with its own workspace.
+
+   LICENCE: MIT or public domain (Unlicense), your choice; full text at the end.
+*/
+#ifndef SEGREMIX_H
+#define SEGREMIX_H
+
+#include <stddef.h>
+
+#define SEGREMIX_VERSION_MAJOR 0
+#define SEGREMIX_VERSION_MINOR 1
+#define SEGREMIX_VERSION_PATCH 0
+#define SEGREMIX_VERSION_STRING "0.1.0"
+
+#ifndef SEGREMIX_DEF
+#ifdef SEGREMIX_STATIC
+#define SEGREMIX_DEF static
+#else
+#define SEGREMIX_DEF extern
+#endif
+#endif
+
+#ifndef SEGREMIX_PHI_TOL
+#define SEGREMIX_PHI_TOL 1e-10
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Result codes: SEGREMIX_OK or a negative error. On every error nothing is written. */
+enum {
+    SEGREMIX_OK = 0,
+    SEGREMIX_ERR_NULL = -1,   /* a required pointer is NULL */
+    SEGREMIX_ERR_SIZE = -2,   /* nz (or another count) < 1 */
+    SEGREMIX_ERR_DEPTH = -3,  /* h negative or not finite */
+    SEGREMIX_ERR_DT = -4,     /* dt negative or not finite */
+    SEGREMIX_ERR_PARAMS = -5, /* S, D negative or not finite; bad order, max_substeps, courant, relax_after */
+    SEGREMIX_ERR_PHI = -6,    /* phi NaN, Inf, or outside [0,1] by more than SEGREMIX_PHI_TOL */
+    SEGREMIX_ERR_W = -7,      /* w not finite, or an intermediate layer thickness <= 0 */
+    SEGREMIX_ERR_WORK = -8,   /* workspace smaller than segremix_work_size(nz) */
+    SEGREMIX_ERR_ALIAS = -9   /* phi, w and work overlap */
+};
+
+/* How a call advanced the column (segremix_stats.regime). */
+enum {
+    SEGREMIX_REGIME_EXPLICIT = 0,    /* all sub-steps done (or nothing to do) */
+    SEGREMIX_REGIME_RELAXED = 1,     /* max_substeps done, then relaxed towards the steady state */
+    SEGREMIX_REGIME_EQUILIBRIUM = 2  /* set to the steady state (3.4) with the column's own mean */
+};
+
+/* Parameters of the step. Get them from segremix_params_default and change what you need;
+   fields added in later versions get their defaults there, so callers never break.
+     S            segregation velocity, >= 0, length/time (the units of h and dt)
+     D            remixing diffusivity, >= 0, length^2/time
+     order        1 (default): first-order Godunov + backward Euler, Lie splitting per sub-step.
+                  2: limited linear reconstruction (MC limiter) with Heun's method in each
+                  sub-step, and a second-order L-stable TR-BDF2 diffusion stage in Strang
+                  splitting; where TR-BDF2 would leave [0,1] that sub-step falls back to
+                  backward Euler, so every guarantee still holds. Sub-steps use courant/2.
+     max_substeps cap on the sub-steps of one call, >= 1 (default 64)
+     courant      Courant number S tau/dz of a sub-step, in (0, 1] (default 0.9)
+     relax_after  S dt/h at or above which the call sets the steady state directly,
+                  > 0, may be +Inf to never do so (default 8) */
+typedef struct segremix_params {
+    double S;
+    double D;
+    int order;
+    int max_substeps;
+    double courant;
+    double relax_after;
+} segremix_params;
+
+/* What one call did (optional output of segremix_step_ex). */
+typedef struct segremix_stats {
+    int substeps;   /* segregation sub-steps performed */
+    int regime;     /* SEGREMIX_REGIME_* */
+    double relax;   /* theta of the relaxation (1 when none, 0 at equilibrium) */
+} segremix_stats;
+
+/* segremix_params_default: the parameters above with segregation velocity S and
+   diffusivity D (no check here: segremix_step validates). Thread-safe. */
+SEGREMIX_DEF segremix_params segremix_params_default(double S, double D);
+
+/* segremix_work_size: bytes of workspace one call of segremix_step needs for nz layers,
+   or 0 when nz < 1 (or so large that the size would overflow). Any alignment that
+   malloc gives is enough. */
+SEGREMIX_DEF size_t segremix_work_size(int nz);
+
+/* segremix_step: advance one column by one host time step dt.
+     p     [in]      parameters (S, D, scheme options)
+     nz    [in]      number of layers, >= 1
+     h     [in]      column depth, >= 0 (h == 0: nothing to do, returns SEGREMIX_OK)
+     dt    [in]      time step, >= 0 (dt == 0: nothing to do, returns SEGREMIX_OK)
+     phi   [in,out]  nz layer averages of the small-particle fraction; phi[0] is the basal
+                     layer, phi[nz-1] the surface layer. Values within SEGREMIX_PHI_TOL
+                     outside [0,1] are accepted and taken as 0 or 1.
+     w     [in, optional] NULL, or nz+1 face velocities (length/time, upward positive):
+                     w[k] is the volume flux per unit area through the face between layers
+                     k-1 and k during the step; w[0] and w[nz] are ignored (the base and
+                     the surface are impermeable). On entry phi is then the concentration
+                     on the host's intermediate layers of thickness h/nz + dt (w[k+1]-w[k]),
+                     on return it is on the uniform layers h/nz. Each of those thicknesses
+                     must be > 0.
+     work  [in]      scratch of at least segremix_work_size(nz) bytes, not overlapping
+                     phi or w; its contents on entry do not matter.
+   Returns SEGREMIX_OK, or a negative SEGREMIX_ERR_* code when any argument is bad, in
+   which case phi and work are not written at all.
+   Cost: at most max_substeps flux passes and tridiagonal solves, plus O(nz) for the
+   remap and the steady state. Thread-safe with distinct phi and work. */
+SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, double dt,
+                               double *phi, const double *w, void *work);
+
+/* segremix_step_ex: segremix_step that also checks the workspace size and reports what
+   it did. work_bytes is the size of work (SEGREMIX_ERR_WORK when it is too small);
+   stats [out, optional] may be NULL and is written only on success. */
+SEGREMIX_DEF int segremix_step_ex(const segremix_params *p, int nz, double h, double dt,
+                                  double *phi, const double *w, void *work,
+                                  size_t work_bytes, segremix_stats *stats);
+
+/* segremix_steady_state: the exact layer averages of the steady state (3.4),
+       phi_s(z) = 1 / (1 + exp((z - c)/z0)),  c such that the mean is phim,
+   on nz uniform layers of a column of unit depth (z in units of h).
+     nz    [in]  layers, >= 1
+     z0    [in]  D/(S h), in [0, +Inf]: 0 gives the sharp shock at z = phim, +Inf uniform
+     phim  [in]  column mean, in [0,1] (within SEGREMIX_PHI_TOL)
+     phi   [out] nz values, phi[0] the basal layer; their mean is phim to round-off
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE, SEGREMIX_ERR_PARAMS (z0 < 0
+   or NaN) or SEGREMIX_ERR_PHI (phim bad); phi is untouched on error. No overflow for any
+   z0 (logistic and log-sum forms). Thread-safe. */
+SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *phi);
+
+/* segremix_result_string: a sentence for a result code (never NULL). */
+SEGREMIX_DEF const char *segremix_result_string(int code);
+
+/* ==== exact solutions: declarations ==== */
+#ifndef SEGREMIX_NO_EXACT
+#endif /* SEGREMIX_NO_EXACT */
+
+/* ==== host helpers: declarations ==== */
+#ifndef SEGREMIX_NO_HOST
+#endif /* SEGREMIX_NO_HOST */
+
+/* ==== many columns: declarations ==== */
+#ifndef SEGREMIX_NO_COLUMNS
+#endif /* SEGREMIX_NO_COLUMNS */
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* SEGREMIX_H */
+
+/* ------------------------- Nothing below this line is API ------------------------- */
+
+#ifdef SEGREMIX_IMPLEMENTATION
+#ifndef SEGREMIX_IMPLEMENTATION_DONE
+#define SEGREMIX_IMPLEMENTATION_DONE
+
+#include <string.h>
+#include <stdint.h>
+
+#ifndef SEGREMIX_ASSERT
+#include <assert.h>
+#define SEGREMIX_ASSERT(x) assert(x)
+#endif
+
+#if !defined(SEGREMIX_EXP) || !defined(SEGREMIX_LOG) || !defined(SEGREMIX_LOG1P) || \
+    !defined(SEGREMIX_EXPM1) || !defined(SEGREMIX_SQRT) || !defined(SEGREMIX_FABS) || \
+    !defined(SEGREMIX_CEIL) || !defined(SEGREMIX_COS)
+#include <math.h>
+#endif
+#ifndef SEGREMIX_EXP
+#define SEGREMIX_EXP(x) exp(x)
+#endif
+#ifndef SEGREMIX_LOG
+#define SEGREMIX_LOG(x) log(x)
+#endif
+#ifndef SEGREMIX_LOG1P
+#define SEGREMIX_LOG1P(x) log1p(x)
+#endif
+#ifndef SEGREMIX_EXPM1
+#define SEGREMIX_EXPM1(x) expm1(x)
+#endif
+#ifndef SEGREMIX_SQRT
+#define SEGREMIX_SQRT(x) sqrt(x)
+#endif
+#ifndef SEGREMIX_FABS
+#define SEGREMIX_FABS(x) fabs(x)
+#endif
+#ifndef SEGREMIX_CEIL
+#define SEGREMIX_CEIL(x) ceil(x)
+#endif
+#ifndef SEGREMIX_COS
+#define SEGREMIX_COS(x) cos(x)
+#endif
+
+#define SEGREMIX__PI 3.14159265358979323846
+
+/* Finite test on the bit pattern, so that -ffast-math (which lets the compiler assume
+   there is no NaN or Inf) cannot remove the input checks. */
+static int segremix__finite(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7ffu) != 0x7ffu;
+}
+
+static double segremix__min(double a, double b) { return a < b ? a : b; }
+static double segremix__max(double a, double b) { return a > b ? a : b; }
+
+SEGREMIX_DEF segremix_params segremix_params_default(double S, double D)
+{
+    segremix_params p;
+    p.S = S;
+    p.D = D;
+    p.order = 1;
+    p.max_substeps = 64;
+    p.courant = 0.9;
+    p.relax_after = 8.0;
+    return p;
+}
+
+/* Workspace: four arrays of nz+1 doubles (pivots, face fluxes, scratch, second stage). */
+#define SEGREMIX__NARR 4
+
+SEGREMIX_DEF size_t segremix_work_size(int nz)
+{
+    size_t n;
+    if (nz < 1) return 0;
+    n = (size_t)nz + 1;
+    if (n > ((size_t)-1) / (SEGREMIX__NARR * sizeof(double))) return 0;
+    return SEGREMIX__NARR * n * sizeof(double);
+}
+
+SEGREMIX_DEF const char *segremix_result_string(int code)
+{
+    switch (code) {
+    case SEGREMIX_OK: return "success";
+    case SEGREMIX_ERR_NULL: return "a required pointer argument is NULL";
+    case SEGREMIX_ERR_SIZE: return "a size argument (nz) is less than 1";
+    case SEGREMIX_ERR_DEPTH: return "the depth h is negative or not finite";
+    case SEGREMIX_ERR_DT: return "the time step dt is negative or not finite";
+    case SEGREMIX_ERR_PARAMS: return "a parameter (S, D, order, max_substeps, courant, relax_after) is out of range";
+    case SEGREMIX_ERR_PHI: return "phi holds NaN or Inf, or lies outside [0,1] by more than SEGREMIX_PHI_TOL";
+    case SEGREMIX_ERR_W: return "w holds NaN or Inf, or makes an intermediate layer thickness <= 0";
+    case SEGREMIX_ERR_WORK: return "the workspace is smaller than segremix_work_size(nz)";
+    case SEGREMIX_ERR_ALIAS: return "phi, w and work must not overlap";
+    default: return "unknown result code";
+    }
+}
+
+/* ---- steady state (3.4) ---- */
+
+/* log(1 - exp(-x)) for x > 0, accurate at both ends (Maechler's log1mexp). */
+static double segremix__log1mexp(double x)
+{
+    return x < 0.6931471805599453 ? SEGREMIX_LOG(-SEGREMIX_EXPM1(-x))
+                                  : SEGREMIX_LOG1P(-SEGREMIX_EXP(-x));
+}
+
+/* softplus log(1 + exp(x)) without overflow. */
+static double segremix__softplus(double x)
+{
+    return x > 0.0 ? x + SEGREMIX_LOG1P(SEGREMIX_EXP(-x)) : SEGREMIX_LOG1P(SEGREMIX_EXP(x));
+}
+
+/* log(1 + p (e^d - 1)) for p in [0,1], d >= 0, given lp = log p; never overflows. */
+static double segremix__log1p_pexpm1(double p, double lp, double d)
+{
+    if (p <= 0.0) return 0.0;
+    if (d <= 40.0) return SEGREMIX_LOG1P(p * SEGREMIX_EXPM1(d));
+    return segremix__softplus(lp + d); /* e^-40 is below half an ulp of 1 */
+}
+
+/* Layer averages of 1/(1+exp(u)), u = u0 + k d on layer k from u at its base to u + d at
+   its top, d = dz/z0 > 0. Each layer evaluates whichever of phi and 1-phi is the smaller,
+   so both pure regions come out exactly 0 or 1 where they should. */
+static void segremix__logistic_layers(int nz, double u0, double d, double *phi)
+{
+    int k;
+    for (k = 0; k < nz; k++) {
+        double ub = u0 + (double)k * d, ut = ub + d;
+        if (ub + 0.5 * d >= 0.0) {
+            /* mostly coarse: phi = log(1 + phi_top (e^d - 1))/d */
+            double lp = -segremix__softplus(ut);
+            double pt = 1.0 / (1.0 + SEGREMIX_EXP(ut));
+            phi[k] = segremix__log1p_pexpm1(pt, lp, d) / d;
+        } else {
+            /* mostly fine: 1 - phi = log(1 + psi_base (e^d - 1))/d */
+            double lq = -segremix__softplus(-ub);
+            double qb = 1.0 / (1.0 + SEGREMIX_EXP(-ub));
+            phi[k] = 1.0 - segremix__log1p_pexpm1(qb, lq, d) / d;
+        }
+        phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
+    }
+}
+
+/* The steady state on nz layers of a unit column, no argument checks. */
+static void segremix__steady(int nz, double z0, double phim, double *phi)
+{
+    int k;
+    double dz = 1.0 / (double)nz;
+    if (phim <= 0.0 || phim >= 1.0) {
+        double v = phim <= 0.0 ? 0.0 : 1.0;
+        for (k = 0; k < nz; k++) phi[k] = v;
+        return;
+    }
+    if (z0 <= 0.0 || dz / z0 > 1e15) {
+        /* sharp shock at z = phim: layers below are 1, the one holding it the fraction */
+        double m = phim * (double)nz;
+        for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, m - (double)k));
+        return;
+    }
+    if (!segremix__finite(z0) || z0 > 1e15) {
+        for (k = 0; k < nz; k++) phi[k] = phim;
+        return;
+    }
+    {
+        /* u(z) = (z - c)/z0 = z/z0 - a - L(a) + L(b), a = phim/z0, b = (1-phim)/z0 */
+        double a = phim / z0, b = (1.0 - phim) / z0;
+        double u0 = -a - segremix__log1mexp(a) + segremix__log1mexp(b);
+        segremix__logistic_layers(nz, u0, dz / z0, phi);
+    }
+}
+
+SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *phi)
+{
+    if (!phi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (z0 != z0 || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
+    if (!segremix__finite(phim) || phim < -SEGREMIX_PHI_TOL || phim > 1.0 + SEGREMIX_PHI_TOL)
+        return SEGREMIX_ERR_PHI;
+    segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, phim)), phi);
+    return SEGREMIX_OK;
+}
+
+/* ---- the step ---- */
+
+/* Godunov flux of g(phi) = phi (phi - 1) (f = S g) at a face with phi a below, b above:
+   the minimum of g over [a,b] when a <= b, the larger end value otherwise. */
+static double segremix__godunov(double a, double b)
+{
+    if (a <= b) {
+        double m = a > 0.5 ? a : (b < 0.5 ? b : 0.5);
+        return m * (m - 1.0);
+    }
+    return segremix__max(a * (a - 1.0), b * (b - 1.0));
+}
+
+/* One explicit Godunov segregation step, c = S tau/dz <= 1: monotone, conservative. */
+static void segremix__seg1(int nz, double c, double *phi)
+{
+    int k;
+    double a = phi[0], fb = 0.0;
+    for (k = 1; k < nz; k++) {
+        double b = phi[k], f = segremix__godunov(a, b);
+        phi[k - 1] = a - c * (f - fb);
+        fb = f;
+        a = b;
+    }
+    phi[nz - 1] = a + c * fb;
+}
+
+/* Pivots of the flux-form backward-Euler system for diffusion number r = D tau/dz^2:
+   unknowns q_k = r (x_k - x_{k-1}) on the nz-1 interior faces, x_k = b_k + q_{k+1} - q_k,
+   giving  -q_{k-1} + (2 + 1/r) q_k - q_{k+1} = b_k - b_{k-1}.  The matrix does not lose
+   mass information as r grows (it tends to the Dirichlet Laplacian), and x is formed from
+   fluxes, so sum(x) = sum(b) to round-off. inv[k] = 1/e_k for k = 1..nz-1. */
+static void segremix__be_pivots(int nz, double r, double *inv)
+{
+    int k;
+    double d = 2.0 + 1.0 / r, e = d;
+    for (k = 1; k < nz; k++) {
+        if (k > 1) e = d - inv[k - 1];
+        inv[k] = 1.0 / e;
+    }
+}
+
+/* Solve the system above for right-hand side b (phi, overwritten by x); q has nz+1 slots.
+   The recurrences hold no divide: the pivots were inverted once per call. */
+static void segremix__be_solve(int nz, const double *inv, double *phi, double *q)
+{
+    int k;
+    double y = phi[1] - phi[0];
+    q[0] = 0.0;
+    q[1] = y;
+    for (k = 2; k < nz; k++) {
+        y = (phi[k] - phi[k - 1]) + y * inv[k - 1];
+        q[k] = y;
+    }
+    q[nz] = 0.0;
+    for (k = nz - 1; k >= 1; k--) q[k] = (q[k] + q[k + 1]) * inv[k];
+    for (k = 0; k < nz; k++) phi[k] += q[k + 1] - q[k];
+}
+
+/* Put round-off excursions outside [0,1] back, moving the excess to a neighbour rather
+   than deleting it, so that the column's mass is not changed by the bound. */
+static void segremix__bound(int nz, double *phi)
+{
+    int k;
+    double carry = 0.0;
+    for (k = 0; k < nz; k++) {
+        double v = phi[k] + carry;
+        carry = 0.0;
+        if (v < 0.0) { carry = v; v = 0.0; }
+        else if (v > 1.0) { carry = v - 1.0; v = 1.0; }
+        phi[k] = v;
+    }
+    for (k = nz - 1; k >= 0 && carry != 0.0; k--) {
+        double v = phi[k] + carry;
+        carry = 0.0;
+        if (v < 0.0) { carry = v; v = 0.0; }
+        else if (v > 1.0) { carry = v - 1.0; v = 1.0; }
+        phi[k] = v;
+    }
+}
+
+/* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
+   nz dz at the impermeable ends. */
+static double segremix__iface(int nz, double dz, double dt, const double *w, int j)
+{
+    return j <= 0 ? 0.0 : j >= nz ? (double)nz * dz : (double)j * dz + dt * w[j];
+}
+
+/* Conservative remap from the intermediate layers onto the uniform layers, exact for
+   piecewise-constant data: new phi_k = phi*_k + (1/dz) sum over the other intermediate
+   layers i that overlap layer k of overlap * (phi*_i - phi*_k). Written as deviations so
+   that a uniform column stays uniform bit for bit. The two partitions of [0, h] overlap
+   in at most 2 nz - 1 pairs, so this is O(nz) for any w. */
+static void segremix__remap(int nz, double dz, double dt, const double *w, double *phi,
+                            double *out)
+{
+    int k, i = 0;
+    for (k = 0; k < nz; k++) {
+        double lo = (double)k * dz, hi = (double)(k + 1) * dz, acc = 0.0;
+        int j;
+        while (i < nz - 1 && segremix__iface(nz, dz, dt, w, i + 1) <= lo) i++;
+        for (j = i; j < nz; j++) {
+            double zb = segremix__iface(nz, dz, dt, w, j), zt, ov;
+            if (zb >= hi) break;
+            if (j == k) continue;
+            zt = segremix__iface(nz, dz, dt, w, j + 1);
+            ov = segremix__min(zt, hi) - segremix__max(zb, lo);
+            if (ov > 0.0) acc += ov * (phi[j] - phi[k]);
+        }
+        out[k] = phi[k] + acc / dz;
+    }
+    memcpy(phi, out, (size_t)nz * sizeof(double));
+}
+
+static int segremix__overlap(const void *a, size_t na, const void *b, size_t nb)
+{
+    uintptr_t pa = (uintptr_t)a, pb = (uintptr_t)b;
+    if (!a || !b || na == 0 || nb == 0) return 0;
+    return pa < pb + nb && pb < pa + na;
+}
+
+/* Argument checks shared by the entry points; nothing is written. */
+static int segremix__check(const segremix_params *p, int nz, double h, double dt,
+                           const double *phi, const double *w, const void *work)
+{
+    int k;
+    size_t nphi, nw, nwork;
+    if (!p || !phi || !work) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!segremix__finite(p->S) || p->S < 0.0 || !segremix__finite(p->D) || p->D < 0.0)
+        return SEGREMIX_ERR_PARAMS;
+    if (p->order != 1) return SEGREMIX_ERR_PARAMS;
+    if (p->max_substeps < 1 || !(p->courant > 0.0 && p->courant <= 1.0) ||
+        !(p->relax_after > 0.0))
+        return SEGREMIX_ERR_PARAMS;
+    if (!segremix__finite(h) || h < 0.0) return SEGREMIX_ERR_DEPTH;
+    if (!segremix__finite(dt) || dt < 0.0) return SEGREMIX_ERR_DT;
+    nphi = (size_t)nz * sizeof(double);
+    nw = ((size_t)nz + 1) * sizeof(double);
+    nwork = segremix_work_size(nz);
+    if (nwork == 0) return SEGREMIX_ERR_SIZE;
+    if (segremix__overlap(phi, nphi, work, nwork) || segremix__overlap(w, nw, work, nwork) ||
+        segremix__overlap(phi, nphi, w, nw))
+        return SEGREMIX_ERR_ALIAS;
+    for (k = 0; k < nz; k++)
+        if (!segremix__finite(phi[k]) || phi[k] < -SEGREMIX_PHI_TOL ||
+            phi[k] > 1.0 + SEGREMIX_PHI_TOL)
+            return SEGREMIX_ERR_PHI;
+    if (w) {
+        double dz = h / (double)nz;
+        for (k = 1; k < nz; k++)
+            if (!segremix__finite(w[k])) return SEGREMIX_ERR_W;
+        if (h > 0.0 && nz > 1)
+            for (k = 0; k < nz; k++) {
+                double wb = k == 0 ? 0.0 : w[k], wt = k == nz - 1 ? 0.0 : w[k + 1];
+                if (!(dz + dt * (wt - wb) > 0.0)) return SEGREMIX_ERR_W;
+            }
+    }
+    return SEGREMIX_OK;
+}
+
+/* Set phi to the steady state with its own mean, mass kept to round-off. */
+static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
+{
+    int k;
+    double m = 0.0, me = 0.0, s = 0.0;
+    for (k = 0; k < nz; k++) m += phi[k];
+    segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, m / (double)nz)), tmp);
+    for (k = 0; k < nz; k++) { me += tmp[k]; s += tmp[k] * (1.0 - tmp[k]); }
+    /* the closed form's round-off in the mean, handed to the layers that are not pure */
+    if (s > 0.0)
+        for (k = 0; k < nz; k++) tmp[k] += (m - me) * (tmp[k] * (1.0 - tmp[k]) / s);
+    memcpy(phi, tmp, (size_t)nz * sizeof(double));
+}
+
+static void segremix__advance(const segremix_params *p, int nz, double h, double dt,
+                              double *phi, const double *w, double *ws, segremix_stats *st)
+{
+    int k, nsub = 0;
+    double dz = h / (double)nz;
+    double *inv = ws, *q = ws + (nz + 1), *tmp = ws + 2 * (nz + 1);
+    st->substeps = 0;
+    st->regime = SEGREMIX_REGIME_EXPLICIT;
+    st->relax = 1.0;
+    for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
+    if (h == 0.0 || dt == 0.0 || nz == 1) return;
+    if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
+    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
+    if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {
+        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
+        st->relax = 0.0;
+        segremix__equilibrium(nz, p->D / (p->S * h), phi, tmp);
+        segremix__bound(nz, phi);
+        return;
+    }
+    {
+        double cour = p->order == 2 ? 0.5 * p->courant : p->courant;
+        double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
+        double tau, rest = 0.0;
+        if (need < 1.0) need = 1.0;
+        if (need <= (double)p->max_substeps) {
+            nsub = (int)need;
+            tau = dt / (double)nsub;
+        } else {
+            nsub = p->max_substeps;
+            tau = cour * dz / p->S;
+            rest = dt - (double)nsub * tau;
+        }
+        st->substeps = p->S > 0.0 ? nsub : 0;
+        {
+            double c = p->S * tau / dz, r = p->D * tau / (dz * dz);
+            int n;
+            if (r > 0.0) segremix__be_pivots(nz, r, inv);
+            for (n = 0; n < nsub; n++) {
+                if (c > 0.0) segremix__seg1(nz, c, phi);
+                if (r > 0.0) segremix__be_solve(nz, inv, phi, q);
+            }
+        }
+        if (rest > 0.0) {
+            double theta = SEGREMIX_EXP(-(SEGREMIX__PI * p->S / h +
+                                          SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h)) * rest);
+            double *eq = ws + 3 * (nz + 1);
+            memcpy(eq, phi, (size_t)nz * sizeof(double));
+            segremix__equilibrium(nz, p->D / (p->S * h), eq, tmp);
+            for (k = 0; k < nz; k++) phi[k] = eq[k] + theta * (phi[k] - eq[k]);
+            st->regime = SEGREMIX_REGIME_RELAXED;
+            st->relax = theta;
+        }
+    }
+    segremix__bound(nz, phi);
+}
+
+SEGREMIX_DEF int segremix_step_ex(const segremix_params *p, int nz, double h, double dt,
+                                  double *phi, const double *w, void *work,
+                                  size_t work_bytes, segremix_stats *stats)
+{
+    segremix_stats st;
+    int rc = segremix__check(p, nz, h, dt, phi, w, work);
+    if (rc != SEGREMIX_OK) return rc;
+    if (work_bytes < segremix_work_size(nz)) return SEGREMIX_ERR_WORK;
+    segremix__advance(p, nz, h, dt, phi, w, (double *)work, &st);
+    if (stats) *stats = st;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, double dt,
+                               double *phi, const double *w, void *work)
+{
+    segremix_stats st;
+    int rc = segremix__check(p, nz, h, dt, phi, w, work);
+    if (rc != SEGREMIX_OK) return rc;
+    segremix__advance(p, nz, h, dt, phi, w, (double *)work, &st);
+    return SEGREMIX_OK;
+}
+
+/* ==== exact solutions: implementation ==== */
+#ifndef SEGREMIX_NO_EXACT
+#endif /* SEGREMIX_NO_EXACT */
+
+/* ==== host helpers: implementation ==== */
+#ifndef SEGREMIX_NO_HOST
+#endif /* SEGREMIX_NO_HOST */
+
+/* ==== many columns: implementation ==== */
+#ifndef SEGREMIX_NO_COLUMNS
+#endif /* SEGREMIX_NO_COLUMNS */
+
+#endif /* SEGREMIX_IMPLEMENTATION_DONE */
+#endif /* SEGREMIX_IMPLEMENTATION */
+
+/*
+   REVISION HISTORY
+     0.1.0 (2026-12-14)  first release: the column step, steady state, result codes.
+
+   LICENCE
+   ------------------------------------------------------------------------------
+   This software is available under 2 licenses -- choose whichever you prefer.
+   ------------------------------------------------------------------------------
+   ALTERNATIVE A - MIT License
+   Copyright (c) 2026 the segremix authors
+   Permission is hereby granted, free of charge, to any person obtaining a copy of
+   this software and associated documentation files (the "Software"), to deal in
+   the Software without restriction, including without limitation the rights to
+   use, copy, modify, merge, publish, distribute, sublicense, and/or sell copies
+   of the Software, and to permit persons to whom the Software is furnished to do
+   so, subject to the following conditions:
+   The above copyright notice and this permission notice shall be included in all
+   copies or substantial portions of the Software.
+   THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+   IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+   FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+   AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+   LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+   OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+   SOFTWARE.
+   ------------------------------------------------------------------------------
+   ALTERNATIVE B - Public Domain (www.unlicense.org)
+   This is free and unencumbered software released into the public domain.
+   Anyone is free to copy, modify, publish, use, compile, sell, or distribute this
+   software, either in source code form or as a compiled binary, for any purpose,
+   commercial or non-commercial, and by any means.
+   In jurisdictions that recognize copyright laws, the author or authors of this
+   software dedicate any and all copyright interest in the software to the public
+   domain. We make this dedication for the benefit of the public at large and to
+   the detriment of our heirs and successors. We intend this dedication to be an
+   overt act of relinquishment in perpetuity of all present and future rights to
+   this software under copyright law.
+   THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+   IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+   FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+   AUTHORS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN
+   ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN CONNECTION
+   WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SOFTWARE.
+*/

@@ -347,9 +347,8 @@ static double segremix__softplus(double x)
 /* log(1 + p (e^d - 1)) for p in [0,1], d >= 0, given lp = log p; never overflows. */
 static double segremix__log1p_pexpm1(double p, double lp, double d)
 {
-    if (p <= 0.0) return 0.0;
-    if (d <= 40.0) return SEGREMIX_LOG1P(p * SEGREMIX_EXPM1(d));
-    return segremix__softplus(lp + d); /* e^-40 is below half an ulp of 1 */
+    if (d > 40.0) return segremix__softplus(lp + d); /* e^-40 is below half an ulp of 1 */
+    return p > 0.0 ? SEGREMIX_LOG1P(p * SEGREMIX_EXPM1(d)) : 0.0;
 }
 
 /* Layer averages of 1/(1+exp(u)), u = u0 + k d on layer k from u at its base to u + d at
@@ -575,14 +574,28 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     return SEGREMIX_OK;
 }
 
+/* Neumaier's compensated sum: the steady state is fitted to the column's mass, which
+   must not carry the nz eps error of a plain sum. */
+static double segremix__sum(int n, const double *x)
+{
+    double s = 0.0, c = 0.0;
+    int k;
+    for (k = 0; k < n; k++) {
+        double t = s + x[k];
+        c += SEGREMIX_FABS(s) >= SEGREMIX_FABS(x[k]) ? (s - t) + x[k] : (x[k] - t) + s;
+        s = t;
+    }
+    return s + c;
+}
+
 /* Set phi to the steady state with its own mean, mass kept to round-off. */
 static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
 {
     int k;
-    double m = 0.0, me = 0.0, s = 0.0;
-    for (k = 0; k < nz; k++) m += phi[k];
+    double m = segremix__sum(nz, phi), me, s = 0.0;
     segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, m / (double)nz)), tmp);
-    for (k = 0; k < nz; k++) { me += tmp[k]; s += tmp[k] * (1.0 - tmp[k]); }
+    me = segremix__sum(nz, tmp);
+    for (k = 0; k < nz; k++) s += tmp[k] * (1.0 - tmp[k]);
     /* the closed form's round-off in the mean, handed to the layers that are not pure */
     if (s > 0.0)
         for (k = 0; k < nz; k++) tmp[k] += (m - me) * (tmp[k] * (1.0 - tmp[k]) / s);

@@ -266,21 +266,21 @@ static void test_bad_input(void *work)
     BAD(segremix_step(&p, 0, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_SIZE);
     BAD(segremix_step(&p, -3, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_SIZE);
     BAD(segremix_step(&p, 10, -1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_DEPTH);
-    BAD(segremix_step(&p, 10, NAN, 0.1, phi, NULL, work), SEGREMIX_ERR_DEPTH);
-    BAD(segremix_step(&p, 10, INFINITY, 0.1, phi, NULL, work), SEGREMIX_ERR_DEPTH);
+    BAD(segremix_step(&p, 10, (double)NAN, 0.1, phi, NULL, work), SEGREMIX_ERR_DEPTH);
+    BAD(segremix_step(&p, 10, (double)INFINITY, 0.1, phi, NULL, work), SEGREMIX_ERR_DEPTH);
     BAD(segremix_step(&p, 10, 1.0, -0.1, phi, NULL, work), SEGREMIX_ERR_DT);
-    BAD(segremix_step(&p, 10, 1.0, NAN, phi, NULL, work), SEGREMIX_ERR_DT);
+    BAD(segremix_step(&p, 10, 1.0, (double)NAN, phi, NULL, work), SEGREMIX_ERR_DT);
     p.S = -1.0; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
-    p.S = NAN; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
+    p.S = (double)NAN; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
     p.S = 1.0; p.D = -0.1; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
-    p.D = INFINITY; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
+    p.D = (double)INFINITY; BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PARAMS);
     p = segremix_params_default(1.0, 0.1);
-    phi[3] = NAN; memcpy(copy, phi, sizeof phi);
+    phi[3] = (double)NAN; memcpy(copy, phi, sizeof phi);
     BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PHI);
     phi[3] = 1.0 + 1e-6; memcpy(copy, phi, sizeof phi);
     BAD(segremix_step(&p, 10, 1.0, 0.1, phi, NULL, work), SEGREMIX_ERR_PHI);
     phi[3] = 0.5; memcpy(copy, phi, sizeof phi);
-    w[4] = INFINITY;
+    w[4] = (double)INFINITY;
     BAD(segremix_step(&p, 10, 1.0, 0.1, phi, w, work), SEGREMIX_ERR_W);
     w[4] = 2.0; /* dz + dt (w[4]-w[3]) > 0 but dz + dt (w[5] - w[4]) = 0.1 - 0.2 < 0 */
     BAD(segremix_step(&p, 10, 1.0, 0.1, phi, w, work), SEGREMIX_ERR_W);

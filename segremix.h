@@ -416,14 +416,15 @@ SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *p
 /* ---- the step ---- */
 
 /* Godunov flux of g(phi) = phi (phi - 1) (f = S g) at a face with phi a below, b above:
-   the minimum of g over [a,b] when a <= b, the larger end value otherwise. */
+   the minimum of g over [a,b] when a <= b, the larger end value otherwise. Written with
+   selects only (no branch), so that a column's data cannot cost mispredictions and the
+   loops over faces or over columns vectorise. */
 static double segremix__godunov(double a, double b)
 {
-    if (a <= b) {
-        double m = a > 0.5 ? a : (b < 0.5 ? b : 0.5);
-        return m * (m - 1.0);
-    }
-    return segremix__max(a * (a - 1.0), b * (b - 1.0));
+    double m = a > 0.5 ? a : (b < 0.5 ? b : 0.5);
+    double fm = m * (m - 1.0), fa = a * (a - 1.0), fb = b * (b - 1.0);
+    double fx = fa > fb ? fa : fb;
+    return a <= b ? fm : fx;
 }
 
 /* One explicit Godunov segregation step, c = S tau/dz <= 1: monotone, conservative. */
@@ -437,61 +438,105 @@ static void segremix__seg1(int nz, double c, double *phi)
         fb = f;
         a = b;
     }
-    phi[nz - 1] = a + c * fb;
+    phi[nz - 1] = a - c * (0.0 - fb);
 }
 
-/* Pivots of the flux-form backward-Euler system for diffusion number r = D tau/dz^2:
-   unknowns q_k = r (x_k - x_{k-1}) on the nz-1 interior faces, x_k = b_k + q_{k+1} - q_k,
-   giving  -q_{k-1} + (2 + 1/r) q_k - q_{k+1} = b_k - b_{k-1}.  The matrix does not lose
-   mass information as r grows (it tends to the Dirichlet Laplacian), and x is formed from
-   fluxes, so sum(x) = sum(b) to round-off. inv[k] = 1/e_k for k = 1..nz-1. */
+/* The flux-form backward-Euler diffusion step for r = D tau/dz^2: unknowns
+   q_k = r (x_k - x_{k-1}) on the nz-1 interior faces, x_k = b_k + q_{k+1} - q_k, giving
+       -q_{k-1} + (2 + 1/r) q_k - q_{k+1} = b_k - b_{k-1},   q_0 = q_nz = 0.
+   The matrix does not lose mass information as r grows (it tends to the Dirichlet
+   Laplacian), and x is formed from fluxes, so sum(x) = sum(b) to round-off.
+   The matrix is symmetric Toeplitz, so it is solved from both ends at once (a twisted
+   factorisation meeting at face m = nz/2): two independent recurrences, half the latency
+   of one Thomas sweep, and the pivots from the top are the pivots from the bottom:
+   only P = nz-1-m of them are needed, inv[k] = 1/e_k, e_1 = d, e_k = d - 1/e_{k-1}.
+   The pivot recurrence is a contraction onto its fixed point; once it reaches it in
+   floating point (inv[k] == inv[k-1], about 20 faces for r ~ 1) the rest are copies, the
+   same bits the recurrence would give. inv[0] is 1 over the pivot of the middle face. */
 static void segremix__be_pivots(int nz, double r, double *inv)
 {
-    int k;
-    double d = 2.0 + 1.0 / r, e = d;
-    for (k = 1; k < nz; k++) {
-        if (k > 1) e = d - inv[k - 1];
-        inv[k] = 1.0 / e;
+    int k, m = nz / 2, P = nz - 1 - m;
+    double d = 2.0 + 1.0 / r, lo, hi;
+    if (P >= 1) inv[1] = 1.0 / d;
+    for (k = 2; k <= P; k++) {
+        inv[k] = 1.0 / (d - inv[k - 1]);
+        if (inv[k] == inv[k - 1]) {
+            for (k++; k <= P; k++) inv[k] = inv[k - 1];
+            break;
+        }
     }
+    lo = m > 1 ? inv[m - 1] : 0.0;
+    hi = P >= 1 ? inv[P] : 0.0;
+    inv[0] = 1.0 / ((d - lo) - hi);
 }
 
 /* Solve the system above for right-hand side b (phi, overwritten by x); q has nz+1 slots.
-   The recurrences hold no divide: the pivots were inverted once per call. */
+   No divide in either recurrence: the pivots were inverted once per call. Top rows
+   1..m-1 (y_k) and bottom rows m+1..nz-1 (z_k) are eliminated towards face m together,
+   then substituted back outwards together. */
 static void segremix__be_solve(int nz, const double *inv, double *phi, double *q)
 {
-    int k;
-    double y = phi[1] - phi[0];
-    q[0] = 0.0;
-    q[1] = y;
-    for (k = 2; k < nz; k++) {
-        y = (phi[k] - phi[k - 1]) + y * inv[k - 1];
-        q[k] = y;
+    int m = nz / 2, T = m - 1, B = nz - 1 - m, i;
+    double y = 0.0, z = 0.0, rhs;
+    if (T >= 1) {
+        y = phi[1] - phi[0];
+        z = phi[nz - 1] - phi[nz - 2];
+        q[1] = y;
+        q[nz - 1] = z;
+        for (i = 2; i <= T; i++) {
+            y = (phi[i] - phi[i - 1]) + y * inv[i - 1];
+            z = (phi[nz - i] - phi[nz - i - 1]) + z * inv[i - 1];
+            q[i] = y;
+            q[nz - i] = z;
+        }
     }
+    if (B > T) { /* nz odd: one more bottom row, face m+1 */
+        z = (phi[m + 1] - phi[m]) + (T >= 1 ? z * inv[T] : 0.0);
+        q[m + 1] = z;
+    }
+    rhs = phi[m] - phi[m - 1];
+    if (T >= 1) rhs += y * inv[T];
+    if (B >= 1) rhs += z * inv[B];
+    q[m] = rhs * inv[0];
+    if (B > T) q[m + 1] = (q[m + 1] + q[m]) * inv[B];
+    for (i = T; i >= 1; i--) {
+        int t = m - (T + 1 - i), b = nz - t; /* t = m-1 .. 1, b mirrors t */
+        q[t] = (q[t] + q[t + 1]) * inv[t];
+        q[b] = (q[b] + q[b - 1]) * inv[t];
+    }
+    q[0] = 0.0;
     q[nz] = 0.0;
-    for (k = nz - 1; k >= 1; k--) q[k] = (q[k] + q[k + 1]) * inv[k];
-    for (k = 0; k < nz; k++) phi[k] += q[k + 1] - q[k];
+    for (i = 0; i < nz; i++) phi[i] += q[i + 1] - q[i];
 }
 
 /* Put round-off excursions outside [0,1] back, moving the excess to a neighbour rather
-   than deleting it, so that the column's mass is not changed by the bound. */
-static void segremix__bound(int nz, double *phi)
+   than deleting it, so that the column's mass is not changed by the bound. A first
+   branch-free scan finds the usual case (nothing to do) without the carry recurrence. */
+static void segremix__bound_carry(int nz, double *phi, ptrdiff_t s)
 {
     int k;
     double carry = 0.0;
     for (k = 0; k < nz; k++) {
-        double v = phi[k] + carry;
+        double v = phi[(ptrdiff_t)k * s] + carry;
         carry = 0.0;
         if (v < 0.0) { carry = v; v = 0.0; }
         else if (v > 1.0) { carry = v - 1.0; v = 1.0; }
-        phi[k] = v;
+        phi[(ptrdiff_t)k * s] = v;
     }
     for (k = nz - 1; k >= 0 && carry != 0.0; k--) {
-        double v = phi[k] + carry;
+        double v = phi[(ptrdiff_t)k * s] + carry;
         carry = 0.0;
         if (v < 0.0) { carry = v; v = 0.0; }
         else if (v > 1.0) { carry = v - 1.0; v = 1.0; }
-        phi[k] = v;
+        phi[(ptrdiff_t)k * s] = v;
     }
+}
+
+static void segremix__bound(int nz, double *phi)
+{
+    int k, out = 0;
+    for (k = 0; k < nz; k++) out |= (phi[k] < 0.0) | (phi[k] > 1.0);
+    if (out) segremix__bound_carry(nz, phi, 1);
 }
 
 /* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
@@ -527,6 +572,24 @@ static void segremix__remap(int nz, double dz, double dt, const double *w, doubl
     memcpy(phi, out, (size_t)nz * sizeof(double));
 }
 
+/* Nonzero when any of n values at stride s is NaN, Inf or outside [0,1] by more than
+   SEGREMIX_PHI_TOL. Branch-free over the column (it runs on every call): the bit test
+   adds 1 to the exponent field, which carries into the sign bit only for NaN and Inf,
+   and survives -ffast-math; the range test then needs no NaN care. */
+static int segremix__bad_phi(int n, const double *phi, ptrdiff_t s)
+{
+    int k, out = 0;
+    uint64_t acc = 0;
+    for (k = 0; k < n; k++) {
+        double v = phi[(ptrdiff_t)k * s];
+        uint64_t u;
+        memcpy(&u, &v, sizeof u);
+        acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+        out |= (v < -SEGREMIX_PHI_TOL) | (v > 1.0 + SEGREMIX_PHI_TOL);
+    }
+    return out | (int)(acc >> 63);
+}
+
 static int segremix__overlap(const void *a, size_t na, const void *b, size_t nb)
 {
     uintptr_t pa = (uintptr_t)a, pb = (uintptr_t)b;
@@ -557,10 +620,7 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     if (segremix__overlap(phi, nphi, work, nwork) || segremix__overlap(w, nw, work, nwork) ||
         segremix__overlap(phi, nphi, w, nw))
         return SEGREMIX_ERR_ALIAS;
-    for (k = 0; k < nz; k++)
-        if (!segremix__finite(phi[k]) || phi[k] < -SEGREMIX_PHI_TOL ||
-            phi[k] > 1.0 + SEGREMIX_PHI_TOL)
-            return SEGREMIX_ERR_PHI;
+    if (segremix__bad_phi(nz, phi, 1)) return SEGREMIX_ERR_PHI;
     if (w) {
         double dz = h / (double)nz;
         for (k = 1; k < nz; k++)

@@ -223,6 +223,50 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 /* ==== many columns: declarations ==== */
 #ifndef SEGREMIX_NO_COLUMNS
+/* segremix_columns_work_size: bytes of workspace for segremix_step_columns with nz layers
+   (any ncol >= 1; the workspace does not grow with ncol), or 0 when nz < 1, ncol < 1 or
+   the size would overflow. */
+SEGREMIX_DEF size_t segremix_columns_work_size(int nz, int ncol);
+
+/* segremix_step_columns: advance ncol columns of nz layers each by one time step dt; the
+   result is that of segremix_step on each column, bit for bit (see Remarks).
+     p         [in]     parameters, shared by all columns
+     nz, ncol  [in]     layers per column (>= 1) and number of columns (>= 1)
+     h         [in]     ncol column depths, h[j] >= 0 (h[j] == 0: column j untouched)
+     dt        [in]     time step, >= 0
+     phi       [in,out] value of layer k of column j at phi[k*layer_stride + j*col_stride]:
+                        layer-major (layer_stride = ncol, col_stride = 1), column-major
+                        (layer_stride = 1, col_stride = nz) or a host's padded array.
+                        Strides may be negative; they must not map two (k, j) to one place.
+     w         [in, optional] NULL, or face k of column j at w[k*w_layer_stride +
+                        j*w_col_stride], k = 0..nz, meaning as in segremix_step.
+     work      [in]     segremix_columns_work_size(nz, ncol) bytes, overlapping nothing.
+   Returns SEGREMIX_OK; or, when the call is bad as a whole (NULL pointer, nz or ncol < 1,
+   bad p or dt, overlapping arrays or strides), the SEGREMIX_ERR_* code; or, when column j
+   is bad (h[j], its phi or its w), the code segremix_step would return for it encoded
+   with its index: rc = code - SEGREMIX_COLUMN_BASE * (j + 1). SEGREMIX_COLUMN_INDEX(rc)
+   gives j (or -1 when the error is not a column's) and SEGREMIX_COLUMN_CODE(rc) the
+   SEGREMIX_ERR_* code; the lowest bad j is reported. Every column is checked before any
+   is written: on any error nothing is written. (For ncol > INT_MAX/16 - 1 a bad column
+   beyond that index is reported by its code alone, index -1.)
+   Remarks: columns are stepped in blocks of SEGREMIX_LANES, across which the sweeps
+   vectorise; the blocks do exactly the operations segremix_step does on each column, so
+   results are bit for bit equal as long as the compiler does not contract a*b+c into a
+   fused multiply-add differently in the two (GCC's -ffp-contract=fast, its default
+   outside ISO C modes, on an FMA target); they are then equal to round-off. Columns that
+   need other treatment (equilibrium, relaxation, a different sub-step count than their
+   block, order 2) are stepped one by one with the same code as segremix_step.
+   Thread-safe with distinct phi and work; different threads may step disjoint column
+   ranges of one array. */
+SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int ncol,
+                                       const double *h, double dt, double *phi,
+                                       ptrdiff_t layer_stride, ptrdiff_t col_stride,
+                                       const double *w, ptrdiff_t w_layer_stride,
+                                       ptrdiff_t w_col_stride, void *work);
+#define SEGREMIX_LANES 8
+#define SEGREMIX_COLUMN_BASE 16
+#define SEGREMIX_COLUMN_INDEX(rc) ((rc) <= -SEGREMIX_COLUMN_BASE ? -(rc) / SEGREMIX_COLUMN_BASE - 1 : -1)
+#define SEGREMIX_COLUMN_CODE(rc) ((rc) <= -SEGREMIX_COLUMN_BASE ? -(-(rc) % SEGREMIX_COLUMN_BASE) : (rc))
 #endif /* SEGREMIX_NO_COLUMNS */
 
 #ifdef __cplusplus
@@ -238,6 +282,7 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 #include <string.h>
 #include <stdint.h>
+#include <limits.h>
 
 #ifndef SEGREMIX_ASSERT
 #include <assert.h>
@@ -752,6 +797,362 @@ SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, doubl
 
 /* ==== many columns: implementation ==== */
 #ifndef SEGREMIX_NO_COLUMNS
+#define SEGREMIX__W SEGREMIX_LANES
+#define SEGREMIX__CHUNK 64 /* columns per validation chunk */
+
+/* Workspace in doubles: X nz*W (the block, layer-major), Q and INV (nz+1)*W each, the r of
+   the pivots in INV (W), depths of a chunk (SEGREMIX__CHUNK), one column and one w column
+   (nz and nz+1), then segremix_work_size(nz) bytes for the one-by-one path. */
+SEGREMIX_DEF size_t segremix_columns_work_size(int nz, int ncol)
+{
+    size_t n, a, b;
+    if (nz < 1 || ncol < 1) return 0;
+    b = segremix_work_size(nz);
+    if (b == 0) return 0;
+    n = (size_t)nz + 1;
+    if (n > ((size_t)-1) / ((3 * SEGREMIX__W + 2) * sizeof(double)) - 1024) return 0;
+    a = (n * (3 * SEGREMIX__W + 2) + SEGREMIX__W + SEGREMIX__CHUNK) * sizeof(double);
+    if (a > (size_t)-1 - b) return 0;
+    return a + b;
+}
+
+/* The per-column kernels of the step, each lane doing exactly the operations of its
+   scalar twin above (same expressions, same order), W columns side by side: X[k*W + l]
+   is layer k of lane l. Loops over l have a fixed trip count and no branch, so
+   compilers vectorise them; the recurrences run along k, W of them at once. */
+static void segremix__seg1_lanes(int nz, const double *c, double *X)
+{
+    int k, l;
+    double fb[SEGREMIX__W];
+    for (l = 0; l < SEGREMIX__W; l++) fb[l] = 0.0;
+    for (k = 1; k < nz; k++) {
+        double *lo = X + (size_t)(k - 1) * SEGREMIX__W, *hi = lo + SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) {
+            double a = lo[l], f = segremix__godunov(a, hi[l]);
+            lo[l] = a - c[l] * (f - fb[l]);
+            fb[l] = f;
+        }
+    }
+    {
+        double *t = X + (size_t)(nz - 1) * SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) t[l] = t[l] - c[l] * (0.0 - fb[l]);
+    }
+}
+
+static void segremix__be_pivots_lanes(int nz, const double *r, double *inv)
+{
+    int k, l, m = nz / 2, P = nz - 1 - m;
+    double d[SEGREMIX__W];
+    for (l = 0; l < SEGREMIX__W; l++) d[l] = 2.0 + 1.0 / r[l];
+    if (P >= 1)
+        for (l = 0; l < SEGREMIX__W; l++) inv[SEGREMIX__W + l] = 1.0 / d[l];
+    for (k = 2; k <= P; k++) {
+        double *cur = inv + (size_t)k * SEGREMIX__W, *prev = cur - SEGREMIX__W;
+        int same = 1;
+        for (l = 0; l < SEGREMIX__W; l++) {
+            cur[l] = 1.0 / (d[l] - prev[l]);
+            same &= cur[l] == prev[l];
+        }
+        if (same) { /* every lane at its fixed point: the recurrence would copy */
+            for (k++; k <= P; k++)
+                memcpy(inv + (size_t)k * SEGREMIX__W, inv + (size_t)(k - 1) * SEGREMIX__W,
+                       SEGREMIX__W * sizeof(double));
+            break;
+        }
+    }
+    for (l = 0; l < SEGREMIX__W; l++) {
+        double lo = m > 1 ? inv[(size_t)(m - 1) * SEGREMIX__W + l] : 0.0;
+        double hi = P >= 1 ? inv[(size_t)P * SEGREMIX__W + l] : 0.0;
+        inv[l] = 1.0 / ((d[l] - lo) - hi);
+    }
+}
+
+static void segremix__be_solve_lanes(int nz, const double *inv, double *X, double *Q)
+{
+    int m = nz / 2, T = m - 1, B = nz - 1 - m, i, l;
+    double y[SEGREMIX__W], z[SEGREMIX__W];
+#define SEGREMIX__AT(A, k) ((A) + (size_t)(k) * SEGREMIX__W)
+    for (l = 0; l < SEGREMIX__W; l++) y[l] = z[l] = 0.0;
+    if (T >= 1) {
+        for (l = 0; l < SEGREMIX__W; l++) {
+            y[l] = SEGREMIX__AT(X, 1)[l] - SEGREMIX__AT(X, 0)[l];
+            z[l] = SEGREMIX__AT(X, nz - 1)[l] - SEGREMIX__AT(X, nz - 2)[l];
+            SEGREMIX__AT(Q, 1)[l] = y[l];
+            SEGREMIX__AT(Q, nz - 1)[l] = z[l];
+        }
+        for (i = 2; i <= T; i++) {
+            const double *a = SEGREMIX__AT(inv, i - 1);
+            const double *xt = SEGREMIX__AT(X, i), *xb = SEGREMIX__AT(X, nz - i);
+            double *qt = SEGREMIX__AT(Q, i), *qb = SEGREMIX__AT(Q, nz - i);
+            for (l = 0; l < SEGREMIX__W; l++) {
+                y[l] = (xt[l] - xt[l - SEGREMIX__W]) + y[l] * a[l];
+                z[l] = (xb[l] - xb[l - SEGREMIX__W]) + z[l] * a[l];
+                qt[l] = y[l];
+                qb[l] = z[l];
+            }
+        }
+    }
+    if (B > T)
+        for (l = 0; l < SEGREMIX__W; l++) {
+            z[l] = (SEGREMIX__AT(X, m + 1)[l] - SEGREMIX__AT(X, m)[l]) +
+                   (T >= 1 ? z[l] * SEGREMIX__AT(inv, T)[l] : 0.0);
+            SEGREMIX__AT(Q, m + 1)[l] = z[l];
+        }
+    for (l = 0; l < SEGREMIX__W; l++) {
+        double rhs = SEGREMIX__AT(X, m)[l] - SEGREMIX__AT(X, m - 1)[l];
+        if (T >= 1) rhs += y[l] * SEGREMIX__AT(inv, T)[l];
+        if (B >= 1) rhs += z[l] * SEGREMIX__AT(inv, B)[l];
+        SEGREMIX__AT(Q, m)[l] = rhs * inv[l];
+    }
+    if (B > T)
+        for (l = 0; l < SEGREMIX__W; l++)
+            SEGREMIX__AT(Q, m + 1)[l] = (SEGREMIX__AT(Q, m + 1)[l] + SEGREMIX__AT(Q, m)[l]) *
+                                        SEGREMIX__AT(inv, B)[l];
+    for (i = T; i >= 1; i--) {
+        int t = m - (T + 1 - i), b = nz - t;
+        const double *a = SEGREMIX__AT(inv, t);
+        double *qt = SEGREMIX__AT(Q, t), *qb = SEGREMIX__AT(Q, b);
+        for (l = 0; l < SEGREMIX__W; l++) {
+            qt[l] = (qt[l] + qt[l + SEGREMIX__W]) * a[l];
+            qb[l] = (qb[l] + qb[l - SEGREMIX__W]) * a[l];
+        }
+    }
+    for (l = 0; l < SEGREMIX__W; l++) Q[l] = SEGREMIX__AT(Q, nz)[l] = 0.0;
+    for (i = 0; i < nz; i++) {
+        double *x = SEGREMIX__AT(X, i);
+        const double *q = SEGREMIX__AT(Q, i);
+        for (l = 0; l < SEGREMIX__W; l++) x[l] += q[l + SEGREMIX__W] - q[l];
+    }
+#undef SEGREMIX__AT
+}
+
+/* Would segremix_step accept this column? The same tests as segremix__check, in its order. */
+static int segremix__check_column(int nz, double h, double dt, const double *phi,
+                                  ptrdiff_t ls, const double *w, ptrdiff_t wls)
+{
+    int k;
+    if (!segremix__finite(h) || h < 0.0) return SEGREMIX_ERR_DEPTH;
+    if (segremix__bad_phi(nz, phi, ls)) return SEGREMIX_ERR_PHI;
+    if (w) {
+        double dz = h / (double)nz;
+        for (k = 1; k < nz; k++)
+            if (!segremix__finite(w[(ptrdiff_t)k * wls])) return SEGREMIX_ERR_W;
+        if (h > 0.0 && nz > 1)
+            for (k = 0; k < nz; k++) {
+                double wb = k == 0 ? 0.0 : w[(ptrdiff_t)k * wls];
+                double wt = k == nz - 1 ? 0.0 : w[(ptrdiff_t)(k + 1) * wls];
+                if (!(dz + dt * (wt - wb) > 0.0)) return SEGREMIX_ERR_W;
+            }
+    }
+    return SEGREMIX_OK;
+}
+
+/* Bytes from the lowest to past the highest element of an n1 x n2 strided array. */
+static const void *segremix__span(const double *a, int n1, ptrdiff_t s1, int n2, ptrdiff_t s2,
+                                  size_t *bytes)
+{
+    ptrdiff_t e1 = (ptrdiff_t)(n1 - 1) * s1, e2 = (ptrdiff_t)(n2 - 1) * s2;
+    ptrdiff_t lo = (e1 < 0 ? e1 : 0) + (e2 < 0 ? e2 : 0);
+    ptrdiff_t hi = (e1 > 0 ? e1 : 0) + (e2 > 0 ? e2 : 0);
+    *bytes = (size_t)(hi - lo + 1) * sizeof(double);
+    return a + lo;
+}
+
+/* Do the strides keep the n1 x n2 places distinct? (sufficient test: one stride steps
+   over the whole extent of the other) */
+static int segremix__distinct(int n1, ptrdiff_t s1, int n2, ptrdiff_t s2)
+{
+    ptrdiff_t a1 = s1 < 0 ? -s1 : s1, a2 = s2 < 0 ? -s2 : s2;
+    if (n1 == 1) return n2 == 1 || a2 >= 1;
+    if (n2 == 1) return a1 >= 1;
+    if (a1 <= a2) return a1 >= 1 && a2 / n1 >= a1;
+    return a2 >= 1 && a1 / n2 >= a2;
+}
+
+SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int ncol,
+                                       const double *h, double dt, double *phi,
+                                       ptrdiff_t layer_stride, ptrdiff_t col_stride,
+                                       const double *w, ptrdiff_t w_layer_stride,
+                                       ptrdiff_t w_col_stride, void *work)
+{
+    const ptrdiff_t ls = layer_stride, cs = col_stride, wls = w_layer_stride, wcs = w_col_stride;
+    double *X, *Q, *INV, *RP, *DZ, *col, *wcol, *ws;
+    int j0, k, l, rc, have_piv = 0;
+    size_t nwork, nphi, nw = 0, nh;
+    const void *sphi, *sw = NULL;
+    if (!p || !h || !phi || !work) return SEGREMIX_ERR_NULL;
+    if (nz < 1 || ncol < 1) return SEGREMIX_ERR_SIZE;
+    nwork = segremix_columns_work_size(nz, ncol);
+    if (nwork == 0) return SEGREMIX_ERR_SIZE;
+    {
+        /* p and dt: the checks segremix_step makes, on a harmless one-layer column */
+        double one = 0.5, scratch[64];
+        SEGREMIX_ASSERT(segremix_work_size(1) <= sizeof scratch);
+        rc = segremix__check(p, 1, 0.0, dt, &one, NULL, scratch);
+        if (rc != SEGREMIX_OK) return rc;
+    }
+    if (!segremix__distinct(nz, ls, ncol, cs)) return SEGREMIX_ERR_ALIAS;
+    sphi = segremix__span(phi, nz, ls, ncol, cs, &nphi);
+    if (w) sw = segremix__span(w, nz + 1, wls, ncol, wcs, &nw);
+    nh = (size_t)ncol * sizeof(double);
+    if (segremix__overlap(sphi, nphi, work, nwork) || segremix__overlap(sw, nw, work, nwork) ||
+        segremix__overlap(sphi, nphi, sw, nw) || segremix__overlap(h, nh, work, nwork) ||
+        segremix__overlap(h, nh, sphi, nphi))
+        return SEGREMIX_ERR_ALIAS;
+    X = (double *)work;
+    Q = X + (size_t)nz * SEGREMIX__W;
+    INV = Q + ((size_t)nz + 1) * SEGREMIX__W;
+    RP = INV + ((size_t)nz + 1) * SEGREMIX__W;
+    DZ = RP + SEGREMIX__W;
+    col = DZ + SEGREMIX__CHUNK;
+    wcol = col + nz;
+    ws = wcol + nz + 1;
+
+    /* 1. Validate every column before writing anything: a branch-free pass over chunks of
+       columns (layer by layer, so either layout streams), then, only if it found
+       something, the first bad column with segremix_step's own test. */
+    for (j0 = 0; j0 < ncol; j0 += SEGREMIX__CHUNK) {
+        int nc = ncol - j0 < SEGREMIX__CHUNK ? ncol - j0 : SEGREMIX__CHUNK, j, bad = 0;
+        uint64_t acc = 0;
+        for (j = 0; j < nc; j++) {
+            double hj = h[j0 + j];
+            bad |= !segremix__finite(hj) || hj < 0.0;
+            DZ[j] = hj / (double)nz;
+        }
+        for (k = 0; k < nz && !bad; k++) {
+            const double *row = phi + (ptrdiff_t)k * ls + (ptrdiff_t)j0 * cs;
+            for (j = 0; j < nc; j++) {
+                double v = row[(ptrdiff_t)j * cs];
+                uint64_t u;
+                memcpy(&u, &v, sizeof u);
+                acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+                bad |= (v < -SEGREMIX_PHI_TOL) | (v > 1.0 + SEGREMIX_PHI_TOL);
+            }
+        }
+        if (w && nz > 1)
+            for (k = 0; k < nz && !bad; k++) {
+                const double *wr = w + (ptrdiff_t)k * wls + (ptrdiff_t)j0 * wcs;
+                for (j = 0; j < nc; j++) {
+                    double wb = k == 0 ? 0.0 : wr[(ptrdiff_t)j * wcs];
+                    double wt = k == nz - 1 ? 0.0 : wr[(ptrdiff_t)j * wcs + wls];
+                    uint64_t u;
+                    memcpy(&u, &wt, sizeof u);
+                    acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+                    bad |= h[j0 + j] > 0.0 && !(DZ[j] + dt * (wt - wb) > 0.0);
+                }
+            }
+        if (bad || (acc >> 63))
+            for (j = j0; j < j0 + nc; j++) {
+                rc = segremix__check_column(nz, h[j], dt, phi + (ptrdiff_t)j * cs, ls,
+                                            w ? w + (ptrdiff_t)j * wcs : NULL, wls);
+                if (rc != SEGREMIX_OK)
+                    return j < INT_MAX / SEGREMIX_COLUMN_BASE - 1
+                               ? rc - SEGREMIX_COLUMN_BASE * (j + 1) : rc;
+            }
+    }
+
+    /* 2. Step blocks of W consecutive columns. Lanes that share a sub-step count go
+       through the vector kernels together; the others one by one. */
+    for (j0 = 0; j0 < ncol; j0 += SEGREMIX__W) {
+        int nl = ncol - j0 < SEGREMIX__W ? ncol - j0 : SEGREMIX__W;
+        int ns[SEGREMIX__W], lane[SEGREMIX__W];
+        double cc[SEGREMIX__W], rr[SEGREMIX__W];
+        for (l = 0; l < nl; l++) {
+            int j = j0 + l;
+            double hj = h[j];
+            ns[l] = 0; /* 0: one by one */
+            if (p->order == 1 && hj > 0.0 && dt > 0.0 && nz > 1 && (p->S > 0.0 || p->D > 0.0) &&
+                !(p->S > 0.0 && p->S * dt / hj >= p->relax_after)) {
+                /* the sub-step arithmetic of segremix__advance, expression for expression */
+                double dz = hj / (double)nz, cour = p->courant;
+                double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0, tau;
+                if (need < 1.0) need = 1.0;
+                if (need <= (double)p->max_substeps) {
+                    tau = dt / need;
+                    cc[l] = p->S * tau / dz;
+                    rr[l] = p->D * tau / (dz * dz);
+                    if ((cc[l] > 0.0) == (p->S > 0.0) && (rr[l] > 0.0) == (p->D > 0.0))
+                        ns[l] = (int)need;
+                }
+            }
+            if (ns[l] == 0) {
+                segremix_stats st;
+                const double *pj = phi + (ptrdiff_t)j * cs;
+                for (k = 0; k < nz; k++) col[k] = pj[(ptrdiff_t)k * ls];
+                if (w)
+                    for (k = 0; k <= nz; k++) wcol[k] = w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs];
+                segremix__advance(p, nz, hj, dt, col, w ? wcol : NULL, ws, &st);
+                for (k = 0; k < nz; k++) phi[(ptrdiff_t)k * ls + (ptrdiff_t)j * cs] = col[k];
+                ns[l] = -1; /* done */
+            }
+        }
+        for (;;) {
+            int nb = 0, nsub = 0, n, i, out[SEGREMIX__W];
+            double c8[SEGREMIX__W], r8[SEGREMIX__W];
+            for (l = 0; l < nl; l++)
+                if (ns[l] > 0 && (nb == 0 || ns[l] == nsub)) { nsub = ns[l]; lane[nb++] = l; }
+            if (nb == 0) break;
+            for (i = 0; i < SEGREMIX__W; i++) { /* spare lanes repeat the first */
+                int li = lane[i < nb ? i : 0];
+                c8[i] = cc[li];
+                r8[i] = rr[li];
+                out[i] = 0;
+            }
+            /* gather and bound to [0,1] as segremix__advance does first */
+            if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
+                for (k = 0; k < nz; k++) {
+                    const double *src = phi + (ptrdiff_t)k * ls + j0;
+                    double *x = X + (size_t)k * SEGREMIX__W;
+                    for (i = 0; i < SEGREMIX__W; i++)
+                        x[i] = segremix__min(1.0, segremix__max(0.0, src[i]));
+                }
+            } else {
+                for (i = 0; i < SEGREMIX__W; i++) {
+                    const double *src = phi + (ptrdiff_t)(j0 + lane[i < nb ? i : 0]) * cs;
+                    for (k = 0; k < nz; k++)
+                        X[(size_t)k * SEGREMIX__W + i] =
+                            segremix__min(1.0, segremix__max(0.0, src[(ptrdiff_t)k * ls]));
+                }
+            }
+            if (w)
+                for (i = 0; i < nb; i++) {
+                    int j = j0 + lane[i];
+                    for (k = 0; k < nz; k++) col[k] = X[(size_t)k * SEGREMIX__W + i];
+                    for (k = 0; k <= nz; k++) wcol[k] = w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs];
+                    segremix__remap(nz, h[j] / (double)nz, dt, wcol, col, ws);
+                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = col[k];
+                }
+            if (p->D > 0.0 && !(have_piv && memcmp(RP, r8, sizeof r8) == 0)) {
+                segremix__be_pivots_lanes(nz, r8, INV);
+                memcpy(RP, r8, sizeof r8);
+                have_piv = 1;
+            }
+            for (n = 0; n < nsub; n++) {
+                if (p->S > 0.0) segremix__seg1_lanes(nz, c8, X);
+                if (p->D > 0.0) segremix__be_solve_lanes(nz, INV, X, Q);
+            }
+            for (k = 0; k < nz; k++) {
+                const double *x = X + (size_t)k * SEGREMIX__W;
+                for (i = 0; i < SEGREMIX__W; i++) out[i] |= (x[i] < 0.0) | (x[i] > 1.0);
+            }
+            for (i = 0; i < nb; i++)
+                if (out[i]) segremix__bound_carry(nz, X + i, SEGREMIX__W);
+            /* scatter */
+            if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
+                for (k = 0; k < nz; k++)
+                    memcpy(phi + (ptrdiff_t)k * ls + j0, X + (size_t)k * SEGREMIX__W,
+                           SEGREMIX__W * sizeof(double));
+            } else {
+                for (i = 0; i < nb; i++) {
+                    double *dst = phi + (ptrdiff_t)(j0 + lane[i]) * cs;
+                    for (k = 0; k < nz; k++) dst[(ptrdiff_t)k * ls] = X[(size_t)k * SEGREMIX__W + i];
+                }
+            }
+            for (i = 0; i < nb; i++) ns[lane[i]] = -1;
+        }
+    }
+    return SEGREMIX_OK;
+}
 #endif /* SEGREMIX_NO_COLUMNS */
 
 #endif /* SEGREMIX_IMPLEMENTATION_DONE */

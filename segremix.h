@@ -263,7 +263,7 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                                        ptrdiff_t layer_stride, ptrdiff_t col_stride,
                                        const double *w, ptrdiff_t w_layer_stride,
                                        ptrdiff_t w_col_stride, void *work);
-#define SEGREMIX_LANES 8
+#define SEGREMIX_LANES 16
 #define SEGREMIX_COLUMN_BASE 16
 #define SEGREMIX_COLUMN_INDEX(rc) ((rc) <= -SEGREMIX_COLUMN_BASE ? -(rc) / SEGREMIX_COLUMN_BASE - 1 : -1)
 #define SEGREMIX_COLUMN_CODE(rc) ((rc) <= -SEGREMIX_COLUMN_BASE ? -(-(rc) % SEGREMIX_COLUMN_BASE) : (rc))
@@ -557,6 +557,46 @@ static void segremix__be_solve(int nz, const double *inv, double *phi, double *q
 /* Put round-off excursions outside [0,1] back, moving the excess to a neighbour rather
    than deleting it, so that the column's mass is not changed by the bound. A first
    branch-free scan finds the usual case (nothing to do) without the carry recurrence. */
+/* Integer tests on the bit patterns: they vectorise, cost three operations a value, and
+   survive -ffast-math (which lets a compiler assume that no NaN exists). For u the bits
+   of a double, u | (u + K) has its top bit set exactly when the double is negative
+   (-0 included), NaN, or above the double whose bits are 2^63 - K - 1. */
+#define SEGREMIX__TOP(lim) (((uint64_t)1 << 63) - (lim) - 1u)
+static uint64_t segremix__bits(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+static int segremix__above(int n, const double *x, ptrdiff_t s, uint64_t lim)
+{
+    int k;
+    uint64_t acc = 0, K = SEGREMIX__TOP(lim);
+    if (s == 1)
+        for (k = 0; k < n; k++) { uint64_t u = segremix__bits(x[k]); acc |= u | (u + K); }
+    else
+        for (k = 0; k < n; k++) {
+            uint64_t u = segremix__bits(x[(ptrdiff_t)k * s]);
+            acc |= u | (u + K);
+        }
+    return (int)(acc >> 63);
+}
+
+/* Bound to [0,1] (the input's tolerance) and a test for anything outside [0,1]: flat
+   loops without branches, which vectorise. */
+static void segremix__clip(int n, double *phi)
+{
+    int k;
+    for (k = 0; k < n; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
+}
+
+/* anything outside [+0, 1]: a negative value (-0 included, which the bound makes +0) */
+static int segremix__outside(int n, const double *phi, ptrdiff_t s)
+{
+    return segremix__above(n, phi, s, 0x3ff0000000000000ull);
+}
+
 static void segremix__bound_carry(int nz, double *phi, ptrdiff_t s)
 {
     int k;
@@ -579,9 +619,7 @@ static void segremix__bound_carry(int nz, double *phi, ptrdiff_t s)
 
 static void segremix__bound(int nz, double *phi)
 {
-    int k, out = 0;
-    for (k = 0; k < nz; k++) out |= (phi[k] < 0.0) | (phi[k] > 1.0);
-    if (out) segremix__bound_carry(nz, phi, 1);
+    if (segremix__outside(nz, phi, 1)) segremix__bound_carry(nz, phi, 1);
 }
 
 /* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
@@ -618,21 +656,17 @@ static void segremix__remap(int nz, double dz, double dt, const double *w, doubl
 }
 
 /* Nonzero when any of n values at stride s is NaN, Inf or outside [0,1] by more than
-   SEGREMIX_PHI_TOL. Branch-free over the column (it runs on every call): the bit test
-   adds 1 to the exponent field, which carries into the sign bit only for NaN and Inf,
-   and survives -ffast-math; the range test then needs no NaN care. */
+   SEGREMIX_PHI_TOL. The usual case (all in [+0, 1 + tol]) is one integer pass; only
+   otherwise (a negative value, even -0 or -1e-12) the exact test runs. */
 static int segremix__bad_phi(int n, const double *phi, ptrdiff_t s)
 {
-    int k, out = 0;
-    uint64_t acc = 0;
+    int k;
+    if (!segremix__above(n, phi, s, segremix__bits(1.0 + SEGREMIX_PHI_TOL))) return 0;
     for (k = 0; k < n; k++) {
         double v = phi[(ptrdiff_t)k * s];
-        uint64_t u;
-        memcpy(&u, &v, sizeof u);
-        acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
-        out |= (v < -SEGREMIX_PHI_TOL) | (v > 1.0 + SEGREMIX_PHI_TOL);
+        if (!segremix__finite(v) || v < -SEGREMIX_PHI_TOL || v > 1.0 + SEGREMIX_PHI_TOL) return 1;
     }
-    return out | (int)(acc >> 63);
+    return 0;
 }
 
 static int segremix__overlap(const void *a, size_t na, const void *b, size_t nb)
@@ -798,6 +832,15 @@ SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, doubl
 /* ==== many columns: implementation ==== */
 #ifndef SEGREMIX_NO_COLUMNS
 #define SEGREMIX__W SEGREMIX_LANES
+#if defined(__cplusplus) && (defined(__GNUC__) || defined(__clang__))
+#define SEGREMIX__RESTRICT __restrict__
+#elif defined(__cplusplus) && defined(_MSC_VER)
+#define SEGREMIX__RESTRICT __restrict
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
+#define SEGREMIX__RESTRICT restrict
+#else
+#define SEGREMIX__RESTRICT
+#endif
 #define SEGREMIX__CHUNK 64 /* columns per validation chunk */
 
 /* Workspace in doubles: X nz*W (the block, layer-major), Q and INV (nz+1)*W each, the r of
@@ -820,26 +863,164 @@ SEGREMIX_DEF size_t segremix_columns_work_size(int nz, int ncol)
    scalar twin above (same expressions, same order), W columns side by side: X[k*W + l]
    is layer k of lane l. Loops over l have a fixed trip count and no branch, so
    compilers vectorise them; the recurrences run along k, W of them at once. */
-static void segremix__seg1_lanes(int nz, const double *c, double *X)
+static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
+                                 double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
 {
-    int k, l;
-    double fb[SEGREMIX__W];
-    for (l = 0; l < SEGREMIX__W; l++) fb[l] = 0.0;
-    for (k = 1; k < nz; k++) {
-        double *lo = X + (size_t)(k - 1) * SEGREMIX__W, *hi = lo + SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) {
-            double a = lo[l], f = segremix__godunov(a, hi[l]);
-            lo[l] = a - c[l] * (f - fb[l]);
-            fb[l] = f;
-        }
-    }
-    {
-        double *t = X + (size_t)(nz - 1) * SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) t[l] = t[l] - c[l] * (0.0 - fb[l]);
+    int k, l, i, n = nz * SEGREMIX__W;
+    /* fluxes of all faces in one flat loop (face k of lane l at F[k*W + l]), so that the
+       vectoriser if-converts the selects; then the update, as in segremix__seg1 */
+    for (l = 0; l < SEGREMIX__W; l++) F[l] = F[n + l] = 0.0;
+    for (i = SEGREMIX__W; i < n; i++) F[i] = segremix__godunov(X[i - SEGREMIX__W], X[i]);
+    for (k = 0; k < nz; k++) {
+        double *x = X + (size_t)k * SEGREMIX__W;
+        const double *f = F + (size_t)k * SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) x[l] = x[l] - c[l] * (f[l + SEGREMIX__W] - f[l]);
     }
 }
 
-static void segremix__be_pivots_lanes(int nz, const double *r, double *inv)
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && \
+    SEGREMIX_LANES == 16
+/* GCC/Clang vector extensions: a lane block is two vectors of 8 doubles (split by the
+   compiler into the machine's registers), each pair of recurrences carried in registers,
+   four independent chains per loop. Element for element these are the IEEE operations
+   of the scalar code, in its order. */
+typedef double segremix__v __attribute__((vector_size(64), aligned(8), may_alias));
+#define SEGREMIX__L(ptr) (*(const segremix__v *)(const void *)(ptr))
+#define SEGREMIX__S(ptr, v) (*(segremix__v *)(void *)(ptr) = (v))
+#define SEGREMIX__AT(A, k) ((A) + (size_t)(k) * SEGREMIX__W)
+
+static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r,
+                                      double *SEGREMIX__RESTRICT inv)
+{
+    int k, m = nz / 2, P = nz - 1 - m;
+    segremix__v d0 = SEGREMIX__L(r), d1 = SEGREMIX__L(r + 8), one = d0 * 0.0 + 1.0, zero = d0 * 0.0;
+    segremix__v p0, p1, e0, e1, lo0 = zero, lo1 = zero, hi0 = zero, hi1 = zero;
+    d0 = 2.0 + one / d0;
+    d1 = 2.0 + one / d1;
+    p0 = one / d0;
+    p1 = one / d1;
+    if (P >= 1) { SEGREMIX__S(inv + SEGREMIX__W, p0); SEGREMIX__S(inv + SEGREMIX__W + 8, p1); }
+    for (k = 2; k <= P; k++) {
+        double *cur = SEGREMIX__AT(inv, k);
+        e0 = one / (d0 - p0);
+        e1 = one / (d1 - p1);
+        SEGREMIX__S(cur, e0);
+        SEGREMIX__S(cur + 8, e1);
+        if (memcmp(cur, cur - SEGREMIX__W, SEGREMIX__W * sizeof(double)) == 0) {
+            for (k++; k <= P; k++) /* every lane at its fixed point */
+                memcpy(SEGREMIX__AT(inv, k), cur, SEGREMIX__W * sizeof(double));
+            break;
+        }
+        p0 = e0;
+        p1 = e1;
+    }
+    if (m > 1) { lo0 = SEGREMIX__L(SEGREMIX__AT(inv, m - 1)); lo1 = SEGREMIX__L(SEGREMIX__AT(inv, m - 1) + 8); }
+    if (P >= 1) { hi0 = SEGREMIX__L(SEGREMIX__AT(inv, P)); hi1 = SEGREMIX__L(SEGREMIX__AT(inv, P) + 8); }
+    SEGREMIX__S(inv, one / ((d0 - lo0) - hi0));
+    SEGREMIX__S(inv + 8, one / ((d1 - lo1) - hi1));
+}
+
+static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT inv,
+                                     double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT Q)
+{
+    int m = nz / 2, T = m - 1, B = nz - 1 - m, i;
+    segremix__v zero = SEGREMIX__L(X) * 0.0, y0 = zero, y1 = zero, z0 = zero, z1 = zero, a0, a1;
+    if (T >= 1) {
+        const double *x1 = SEGREMIX__AT(X, 1), *xn = SEGREMIX__AT(X, nz - 1);
+        y0 = SEGREMIX__L(x1) - SEGREMIX__L(X);
+        y1 = SEGREMIX__L(x1 + 8) - SEGREMIX__L(X + 8);
+        z0 = SEGREMIX__L(xn) - SEGREMIX__L(xn - SEGREMIX__W);
+        z1 = SEGREMIX__L(xn + 8) - SEGREMIX__L(xn + 8 - SEGREMIX__W);
+        SEGREMIX__S(SEGREMIX__AT(Q, 1), y0);
+        SEGREMIX__S(SEGREMIX__AT(Q, 1) + 8, y1);
+        SEGREMIX__S(SEGREMIX__AT(Q, nz - 1), z0);
+        SEGREMIX__S(SEGREMIX__AT(Q, nz - 1) + 8, z1);
+        for (i = 2; i <= T; i++) {
+            const double *a = SEGREMIX__AT(inv, i - 1), *xt = SEGREMIX__AT(X, i), *xb = SEGREMIX__AT(X, nz - i);
+            double *qt = SEGREMIX__AT(Q, i), *qb = SEGREMIX__AT(Q, nz - i);
+            a0 = SEGREMIX__L(a);
+            a1 = SEGREMIX__L(a + 8);
+            y0 = (SEGREMIX__L(xt) - SEGREMIX__L(xt - SEGREMIX__W)) + y0 * a0;
+            y1 = (SEGREMIX__L(xt + 8) - SEGREMIX__L(xt + 8 - SEGREMIX__W)) + y1 * a1;
+            z0 = (SEGREMIX__L(xb) - SEGREMIX__L(xb - SEGREMIX__W)) + z0 * a0;
+            z1 = (SEGREMIX__L(xb + 8) - SEGREMIX__L(xb + 8 - SEGREMIX__W)) + z1 * a1;
+            SEGREMIX__S(qt, y0);
+            SEGREMIX__S(qt + 8, y1);
+            SEGREMIX__S(qb, z0);
+            SEGREMIX__S(qb + 8, z1);
+        }
+    }
+    if (B > T) {
+        const double *x = SEGREMIX__AT(X, m + 1);
+        segremix__v t0 = zero, t1 = zero;
+        if (T >= 1) {
+            t0 = z0 * SEGREMIX__L(SEGREMIX__AT(inv, T));
+            t1 = z1 * SEGREMIX__L(SEGREMIX__AT(inv, T) + 8);
+        }
+        z0 = (SEGREMIX__L(x) - SEGREMIX__L(x - SEGREMIX__W)) + t0;
+        z1 = (SEGREMIX__L(x + 8) - SEGREMIX__L(x + 8 - SEGREMIX__W)) + t1;
+        SEGREMIX__S(SEGREMIX__AT(Q, m + 1), z0);
+        SEGREMIX__S(SEGREMIX__AT(Q, m + 1) + 8, z1);
+    }
+    {
+        const double *x = SEGREMIX__AT(X, m);
+        segremix__v r0 = SEGREMIX__L(x) - SEGREMIX__L(x - SEGREMIX__W);
+        segremix__v r1 = SEGREMIX__L(x + 8) - SEGREMIX__L(x + 8 - SEGREMIX__W);
+        if (T >= 1) {
+            r0 += y0 * SEGREMIX__L(SEGREMIX__AT(inv, T));
+            r1 += y1 * SEGREMIX__L(SEGREMIX__AT(inv, T) + 8);
+        }
+        if (B >= 1) {
+            r0 += z0 * SEGREMIX__L(SEGREMIX__AT(inv, B));
+            r1 += z1 * SEGREMIX__L(SEGREMIX__AT(inv, B) + 8);
+        }
+        y0 = z0 = r0 * SEGREMIX__L(inv);
+        y1 = z1 = r1 * SEGREMIX__L(inv + 8);
+        SEGREMIX__S(SEGREMIX__AT(Q, m), y0);
+        SEGREMIX__S(SEGREMIX__AT(Q, m) + 8, y1);
+        if (B > T) {
+            double *q = SEGREMIX__AT(Q, m + 1);
+            z0 = (SEGREMIX__L(q) + y0) * SEGREMIX__L(SEGREMIX__AT(inv, B));
+            z1 = (SEGREMIX__L(q + 8) + y1) * SEGREMIX__L(SEGREMIX__AT(inv, B) + 8);
+            SEGREMIX__S(q, z0);
+            SEGREMIX__S(q + 8, z1);
+        }
+    }
+    for (i = T; i >= 1; i--) {
+        int t = m - (T + 1 - i), b = nz - t;
+        const double *a = SEGREMIX__AT(inv, t);
+        double *qt = SEGREMIX__AT(Q, t), *qb = SEGREMIX__AT(Q, b);
+        a0 = SEGREMIX__L(a);
+        a1 = SEGREMIX__L(a + 8);
+        y0 = (SEGREMIX__L(qt) + y0) * a0;
+        y1 = (SEGREMIX__L(qt + 8) + y1) * a1;
+        z0 = (SEGREMIX__L(qb) + z0) * a0;
+        z1 = (SEGREMIX__L(qb + 8) + z1) * a1;
+        SEGREMIX__S(qt, y0);
+        SEGREMIX__S(qt + 8, y1);
+        SEGREMIX__S(qb, z0);
+        SEGREMIX__S(qb + 8, z1);
+    }
+    SEGREMIX__S(Q, zero);
+    SEGREMIX__S(Q + 8, zero);
+    SEGREMIX__S(SEGREMIX__AT(Q, nz), zero);
+    SEGREMIX__S(SEGREMIX__AT(Q, nz) + 8, zero);
+    y0 = zero;
+    y1 = zero;
+    for (i = 0; i < nz; i++) {
+        double *x = SEGREMIX__AT(X, i);
+        const double *q = SEGREMIX__AT(Q, i + 1);
+        segremix__v u0 = SEGREMIX__L(q), u1 = SEGREMIX__L(q + 8);
+        SEGREMIX__S(x, SEGREMIX__L(x) + (u0 - y0));
+        SEGREMIX__S(x + 8, SEGREMIX__L(x + 8) + (u1 - y1));
+        y0 = u0;
+        y1 = u1;
+    }
+}
+#undef SEGREMIX__AT
+#else
+static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r,
+                                      double *SEGREMIX__RESTRICT inv)
 {
     int k, l, m = nz / 2, P = nz - 1 - m;
     double d[SEGREMIX__W];
@@ -867,7 +1048,8 @@ static void segremix__be_pivots_lanes(int nz, const double *r, double *inv)
     }
 }
 
-static void segremix__be_solve_lanes(int nz, const double *inv, double *X, double *Q)
+static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT inv,
+                                     double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT Q)
 {
     int m = nz / 2, T = m - 1, B = nz - 1 - m, i, l;
     double y[SEGREMIX__W], z[SEGREMIX__W];
@@ -884,12 +1066,8 @@ static void segremix__be_solve_lanes(int nz, const double *inv, double *X, doubl
             const double *a = SEGREMIX__AT(inv, i - 1);
             const double *xt = SEGREMIX__AT(X, i), *xb = SEGREMIX__AT(X, nz - i);
             double *qt = SEGREMIX__AT(Q, i), *qb = SEGREMIX__AT(Q, nz - i);
-            for (l = 0; l < SEGREMIX__W; l++) {
-                y[l] = (xt[l] - xt[l - SEGREMIX__W]) + y[l] * a[l];
-                z[l] = (xb[l] - xb[l - SEGREMIX__W]) + z[l] * a[l];
-                qt[l] = y[l];
-                qb[l] = z[l];
-            }
+            for (l = 0; l < SEGREMIX__W; l++) qt[l] = y[l] = (xt[l] - xt[l - SEGREMIX__W]) + y[l] * a[l];
+            for (l = 0; l < SEGREMIX__W; l++) qb[l] = z[l] = (xb[l] - xb[l - SEGREMIX__W]) + z[l] * a[l];
         }
     }
     if (B > T)
@@ -912,10 +1090,8 @@ static void segremix__be_solve_lanes(int nz, const double *inv, double *X, doubl
         int t = m - (T + 1 - i), b = nz - t;
         const double *a = SEGREMIX__AT(inv, t);
         double *qt = SEGREMIX__AT(Q, t), *qb = SEGREMIX__AT(Q, b);
-        for (l = 0; l < SEGREMIX__W; l++) {
-            qt[l] = (qt[l] + qt[l + SEGREMIX__W]) * a[l];
-            qb[l] = (qb[l] + qb[l - SEGREMIX__W]) * a[l];
-        }
+        for (l = 0; l < SEGREMIX__W; l++) qt[l] = (qt[l] + qt[l + SEGREMIX__W]) * a[l];
+        for (l = 0; l < SEGREMIX__W; l++) qb[l] = (qb[l] + qb[l - SEGREMIX__W]) * a[l];
     }
     for (l = 0; l < SEGREMIX__W; l++) Q[l] = SEGREMIX__AT(Q, nz)[l] = 0.0;
     for (i = 0; i < nz; i++) {
@@ -925,6 +1101,8 @@ static void segremix__be_solve_lanes(int nz, const double *inv, double *X, doubl
     }
 #undef SEGREMIX__AT
 }
+
+#endif /* vector extensions */
 
 /* Would segremix_step accept this column? The same tests as segremix__check, in its order. */
 static int segremix__check_column(int nz, double h, double dt, const double *phi,
@@ -1008,41 +1186,36 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
     wcol = col + nz;
     ws = wcol + nz + 1;
 
-    /* 1. Validate every column before writing anything: a branch-free pass over chunks of
-       columns (layer by layer, so either layout streams), then, only if it found
-       something, the first bad column with segremix_step's own test. */
-    for (j0 = 0; j0 < ncol; j0 += SEGREMIX__CHUNK) {
-        int nc = ncol - j0 < SEGREMIX__CHUNK ? ncol - j0 : SEGREMIX__CHUNK, j, bad = 0;
-        uint64_t acc = 0;
-        for (j = 0; j < nc; j++) {
-            double hj = h[j0 + j];
-            bad |= !segremix__finite(hj) || hj < 0.0;
-            DZ[j] = hj / (double)nz;
+    /* 1. Validate every column before writing anything: branch-free passes in the order
+       of the layout (whole layers, or whole columns), then, only if one found something,
+       the lowest bad column with segremix_step's own tests. */
+    {
+        int j, bad = 0;
+        for (j = 0; j < ncol; j++) bad |= !segremix__finite(h[j]) || h[j] < 0.0;
+        if (!bad) {
+            if (ls == 1) /* column-major: each column is contiguous */
+                for (j = 0; j < ncol; j++) bad |= segremix__bad_phi(nz, phi + (ptrdiff_t)j * cs, 1);
+            else
+                for (k = 0; k < nz; k++) bad |= segremix__bad_phi(ncol, phi + (ptrdiff_t)k * ls, cs);
         }
-        for (k = 0; k < nz && !bad; k++) {
-            const double *row = phi + (ptrdiff_t)k * ls + (ptrdiff_t)j0 * cs;
-            for (j = 0; j < nc; j++) {
-                double v = row[(ptrdiff_t)j * cs];
-                uint64_t u;
-                memcpy(&u, &v, sizeof u);
-                acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
-                bad |= (v < -SEGREMIX_PHI_TOL) | (v > 1.0 + SEGREMIX_PHI_TOL);
-            }
-        }
-        if (w && nz > 1)
-            for (k = 0; k < nz && !bad; k++) {
-                const double *wr = w + (ptrdiff_t)k * wls + (ptrdiff_t)j0 * wcs;
-                for (j = 0; j < nc; j++) {
-                    double wb = k == 0 ? 0.0 : wr[(ptrdiff_t)j * wcs];
-                    double wt = k == nz - 1 ? 0.0 : wr[(ptrdiff_t)j * wcs + wls];
-                    uint64_t u;
-                    memcpy(&u, &wt, sizeof u);
-                    acc |= (u & 0x7ff0000000000000ull) + 0x0010000000000000ull;
-                    bad |= h[j0 + j] > 0.0 && !(DZ[j] + dt * (wt - wb) > 0.0);
+        if (!bad && w && nz > 1)
+            for (j0 = 0; j0 < ncol && !bad; j0 += SEGREMIX__CHUNK) {
+                int nc = ncol - j0 < SEGREMIX__CHUNK ? ncol - j0 : SEGREMIX__CHUNK;
+                uint64_t acc = 0;
+                for (j = 0; j < nc; j++) DZ[j] = h[j0 + j] / (double)nz;
+                for (k = 0; k < nz; k++) {
+                    const double *wr = w + (ptrdiff_t)k * wls + (ptrdiff_t)j0 * wcs;
+                    for (j = 0; j < nc; j++) {
+                        double wb = k == 0 ? 0.0 : wr[(ptrdiff_t)j * wcs];
+                        double wt = k == nz - 1 ? 0.0 : wr[(ptrdiff_t)j * wcs + wls];
+                        acc |= (segremix__bits(wt) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+                        bad |= h[j0 + j] > 0.0 && !(DZ[j] + dt * (wt - wb) > 0.0);
+                    }
                 }
+                bad |= (int)(acc >> 63);
             }
-        if (bad || (acc >> 63))
-            for (j = j0; j < j0 + nc; j++) {
+        if (bad)
+            for (j = 0; j < ncol; j++) {
                 rc = segremix__check_column(nz, h[j], dt, phi + (ptrdiff_t)j * cs, ls,
                                             w ? w + (ptrdiff_t)j * wcs : NULL, wls);
                 if (rc != SEGREMIX_OK)
@@ -1087,7 +1260,7 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             }
         }
         for (;;) {
-            int nb = 0, nsub = 0, n, i, out[SEGREMIX__W];
+            int nb = 0, nsub = 0, n, i;
             double c8[SEGREMIX__W], r8[SEGREMIX__W];
             for (l = 0; l < nl; l++)
                 if (ns[l] > 0 && (nb == 0 || ns[l] == nsub)) { nsub = ns[l]; lane[nb++] = l; }
@@ -1096,24 +1269,19 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 int li = lane[i < nb ? i : 0];
                 c8[i] = cc[li];
                 r8[i] = rr[li];
-                out[i] = 0;
             }
             /* gather and bound to [0,1] as segremix__advance does first */
             if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
-                for (k = 0; k < nz; k++) {
-                    const double *src = phi + (ptrdiff_t)k * ls + j0;
-                    double *x = X + (size_t)k * SEGREMIX__W;
-                    for (i = 0; i < SEGREMIX__W; i++)
-                        x[i] = segremix__min(1.0, segremix__max(0.0, src[i]));
-                }
+                for (k = 0; k < nz; k++)
+                    memcpy(X + (size_t)k * SEGREMIX__W, phi + (ptrdiff_t)k * ls + j0,
+                           SEGREMIX__W * sizeof(double));
             } else {
                 for (i = 0; i < SEGREMIX__W; i++) {
                     const double *src = phi + (ptrdiff_t)(j0 + lane[i < nb ? i : 0]) * cs;
-                    for (k = 0; k < nz; k++)
-                        X[(size_t)k * SEGREMIX__W + i] =
-                            segremix__min(1.0, segremix__max(0.0, src[(ptrdiff_t)k * ls]));
+                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = src[(ptrdiff_t)k * ls];
                 }
             }
+            segremix__clip(nz * SEGREMIX__W, X);
             if (w)
                 for (i = 0; i < nb; i++) {
                     int j = j0 + lane[i];
@@ -1128,15 +1296,13 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 have_piv = 1;
             }
             for (n = 0; n < nsub; n++) {
-                if (p->S > 0.0) segremix__seg1_lanes(nz, c8, X);
+                if (p->S > 0.0) segremix__seg1_lanes(nz, c8, X, Q);
                 if (p->D > 0.0) segremix__be_solve_lanes(nz, INV, X, Q);
             }
-            for (k = 0; k < nz; k++) {
-                const double *x = X + (size_t)k * SEGREMIX__W;
-                for (i = 0; i < SEGREMIX__W; i++) out[i] |= (x[i] < 0.0) | (x[i] > 1.0);
-            }
-            for (i = 0; i < nb; i++)
-                if (out[i]) segremix__bound_carry(nz, X + i, SEGREMIX__W);
+            if (segremix__outside(nz * SEGREMIX__W, X, 1))
+                for (i = 0; i < nb; i++)
+                    if (segremix__outside(nz, X + i, SEGREMIX__W))
+                        segremix__bound_carry(nz, X + i, SEGREMIX__W);
             /* scatter */
             if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
                 for (k = 0; k < nz; k++)

@@ -1125,6 +1125,29 @@ static int segremix__check_column(int nz, double h, double dt, const double *phi
     return SEGREMIX_OK;
 }
 
+/* Column j stepped alone, by the code of segremix_step, through contiguous copies. */
+static void segremix__one_column(const segremix_params *p, int nz, int j, double hj, double dt,
+                                 double *phi, ptrdiff_t ls, ptrdiff_t cs, const double *w,
+                                 ptrdiff_t wls, ptrdiff_t wcs, double *col, double *wcol, double *ws)
+{
+    segremix_stats st;
+    int k;
+    double *pj = phi + (ptrdiff_t)j * cs;
+    for (k = 0; k < nz; k++) col[k] = pj[(ptrdiff_t)k * ls];
+    if (w)
+        for (k = 0; k <= nz; k++) wcol[k] = w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs];
+    segremix__advance(p, nz, hj, dt, col, w ? wcol : NULL, ws, &st);
+    for (k = 0; k < nz; k++) pj[(ptrdiff_t)k * ls] = col[k];
+}
+
+/* A lane that has done its sub-steps: bounded as segremix__advance ends, then written. */
+static void segremix__lane_out(int nz, double *x, double *dst, ptrdiff_t ls)
+{
+    int k;
+    if (segremix__outside(nz, x, SEGREMIX__W)) segremix__bound_carry(nz, x, SEGREMIX__W);
+    for (k = 0; k < nz; k++) dst[(ptrdiff_t)k * ls] = x[(size_t)k * SEGREMIX__W];
+}
+
 /* Bytes from the lowest to past the highest element of an n1 x n2 strided array. */
 static const void *segremix__span(const double *a, int n1, ptrdiff_t s1, int n2, ptrdiff_t s2,
                                   size_t *bytes)
@@ -1249,29 +1272,38 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 }
             }
             if (ns[l] == 0) {
-                segremix_stats st;
-                const double *pj = phi + (ptrdiff_t)j * cs;
-                for (k = 0; k < nz; k++) col[k] = pj[(ptrdiff_t)k * ls];
-                if (w)
-                    for (k = 0; k <= nz; k++) wcol[k] = w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs];
-                segremix__advance(p, nz, hj, dt, col, w ? wcol : NULL, ws, &st);
-                for (k = 0; k < nz; k++) phi[(ptrdiff_t)k * ls + (ptrdiff_t)j * cs] = col[k];
+                segremix__one_column(p, nz, j, hj, dt, phi, ls, cs, w, wls, wcs, col, wcol, ws);
                 ns[l] = -1; /* done */
             }
         }
         for (;;) {
-            int nb = 0, nsub = 0, n, i;
+            /* a group: the lanes left whose sub-step count is at most twice the smallest;
+               all run the largest count, each lane is written out after its own count */
+            int nb = 0, nmin = 0, nmax = 0, n, i, whole;
             double c8[SEGREMIX__W], r8[SEGREMIX__W];
             for (l = 0; l < nl; l++)
-                if (ns[l] > 0 && (nb == 0 || ns[l] == nsub)) { nsub = ns[l]; lane[nb++] = l; }
-            if (nb == 0) break;
+                if (ns[l] > 0 && (nmin == 0 || ns[l] < nmin)) nmin = ns[l];
+            if (nmin == 0) break;
+            for (l = 0; l < nl; l++)
+                if (ns[l] > 0 && ns[l] / 2 <= nmin) {
+                    lane[nb++] = l;
+                    if (ns[l] > nmax) nmax = ns[l];
+                }
+            if (nb <= SEGREMIX__W / 4) { /* too few to fill the vectors: one by one */
+                for (i = 0; i < nb; i++) {
+                    segremix__one_column(p, nz, j0 + lane[i], h[j0 + lane[i]], dt, phi, ls, cs, w, wls, wcs, col, wcol, ws);
+                    ns[lane[i]] = -1;
+                }
+                continue;
+            }
+            whole = nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1;
             for (i = 0; i < SEGREMIX__W; i++) { /* spare lanes repeat the first */
                 int li = lane[i < nb ? i : 0];
                 c8[i] = cc[li];
                 r8[i] = rr[li];
             }
             /* gather and bound to [0,1] as segremix__advance does first */
-            if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
+            if (whole) {
                 for (k = 0; k < nz; k++)
                     memcpy(X + (size_t)k * SEGREMIX__W, phi + (ptrdiff_t)k * ls + j0,
                            SEGREMIX__W * sizeof(double));
@@ -1295,24 +1327,29 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 memcpy(RP, r8, sizeof r8);
                 have_piv = 1;
             }
-            for (n = 0; n < nsub; n++) {
+            for (n = 1; n <= nmax; n++) {
                 if (p->S > 0.0) segremix__seg1_lanes(nz, c8, X, Q);
                 if (p->D > 0.0) segremix__be_solve_lanes(nz, INV, X, Q);
+                if (n < nmax) /* lanes whose own count ends here leave the block (the lane
+                                 goes on being computed, and is not used again) */
+                    for (i = 0; i < nb; i++)
+                        if (ns[lane[i]] == n) {
+                            segremix__lane_out(nz, X + i, phi + (ptrdiff_t)(j0 + lane[i]) * cs, ls);
+                            ns[lane[i]] = -1;
+                        }
             }
-            if (segremix__outside(nz * SEGREMIX__W, X, 1))
-                for (i = 0; i < nb; i++)
-                    if (segremix__outside(nz, X + i, SEGREMIX__W))
-                        segremix__bound_carry(nz, X + i, SEGREMIX__W);
-            /* scatter */
-            if (nb == SEGREMIX__W && cs == 1 && lane[SEGREMIX__W - 1] == SEGREMIX__W - 1) {
+            if (whole && nmin == nmax) {
+                if (segremix__outside(nz * SEGREMIX__W, X, 1))
+                    for (i = 0; i < nb; i++)
+                        if (segremix__outside(nz, X + i, SEGREMIX__W))
+                            segremix__bound_carry(nz, X + i, SEGREMIX__W);
                 for (k = 0; k < nz; k++)
                     memcpy(phi + (ptrdiff_t)k * ls + j0, X + (size_t)k * SEGREMIX__W,
                            SEGREMIX__W * sizeof(double));
             } else {
-                for (i = 0; i < nb; i++) {
-                    double *dst = phi + (ptrdiff_t)(j0 + lane[i]) * cs;
-                    for (k = 0; k < nz; k++) dst[(ptrdiff_t)k * ls] = X[(size_t)k * SEGREMIX__W + i];
-                }
+                for (i = 0; i < nb; i++)
+                    if (ns[lane[i]] == nmax)
+                        segremix__lane_out(nz, X + i, phi + (ptrdiff_t)(j0 + lane[i]) * cs, ls);
             }
             for (i = 0; i < nb; i++) ns[lane[i]] = -1;
         }

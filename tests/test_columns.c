@@ -90,7 +90,7 @@ static double compare(int nz, int ncol, int layout, int usew, segremix_params p,
     wcol = (double *)malloc(sizeof(double) * (size_t)(nz + 1));
     work = malloc(segremix_columns_work_size(nz, ncol));
     for (j = 0; j < ncol; j++) {
-        h[j] = same_h ? 0.8 : random_depth((int)(urand() * 6.0));
+        h[j] = same_h == 1 ? 0.8 : same_h == 2 ? 0.4 + 1.2 * urand() : random_depth((int)(urand() * 6.0));
         fill(col, nz, (int)(urand() * 5.0));
         for (k = 0; k < nz; k++) a[base + k * ls + j * cs] = b[base + k * ls + j * cs] = col[k];
         random_w(wcol, nz, h[j] > 0.0 ? h[j] : 1.0, dt, 3.0 * h[j]);
@@ -139,11 +139,15 @@ static void test_agree(void *work1)
                             if (rc != SEGREMIX_OK) bad_rc++;
                             if (e > worst) worst = e;
                             calls++;
-                            /* and a scene of equal depths, where blocks share pivots */
+                            /* equal depths, where blocks share pivots; and ordinary
+                               depths 0.4..1.6, whose sub-step counts differ in a block */
                             e = compare(nzs[i], ncols[c], layout, usew, p, dts[d], 1, work1, &rc);
                             if (rc != SEGREMIX_OK) bad_rc++;
                             if (e > worst) worst = e;
-                            calls++;
+                            e = compare(nzs[i], ncols[c], layout, usew, p, dts[d], 2, work1, &rc);
+                            if (rc != SEGREMIX_OK) bad_rc++;
+                            if (e > worst) worst = e;
+                            calls += 2;
                         }
     CHECK(bad_rc == 0, "%d scenes: every call returns SEGREMIX_OK, as segremix_step does on each column (%d did not)", calls, bad_rc);
 #ifdef __FP_FAST_FMA

@@ -1,0 +1,18 @@
+# tests/bench/bench.mk - `make bench`: the speed and accuracy tables of docs/performance.md.
+# Timings are never tests: nothing here is added to TEST_BINS.
+BENCH_SRC := tests/bench/bench.c tests/bench/plain.h $(HDR)
+
+$(BUILD)/bench/bench_O2: $(BENCH_SRC)
+	@mkdir -p $(@D)
+	gcc -std=c99 -O2 -Wall -Wextra -I. -Itests/bench $< -o $@ $(LDLIBS)
+
+$(BUILD)/bench/bench_O3n: $(BENCH_SRC)
+	@mkdir -p $(@D)
+	gcc -std=c99 -O3 -march=native -Wall -Wextra -I. -Itests/bench $< -o $@ $(LDLIBS)
+
+# The figures go to build/bench/*.md and *.svg; docs/ holds a copy of a run (see
+# docs/performance.md for how it was made).
+bench: $(BUILD)/bench/bench_O2 $(BUILD)/bench/bench_O3n
+	$(BUILD)/bench/bench_O2 speed $(BUILD)/bench/speed_O2.svg "gcc -O2" | tee $(BUILD)/bench/speed_O2.md
+	$(BUILD)/bench/bench_O3n speed $(BUILD)/bench/speed_O3n.svg "gcc -O3 -march=native" | tee $(BUILD)/bench/speed_O3n.md
+	$(BUILD)/bench/bench_O2 error $(BUILD)/bench/error_O2.svg "gcc -O2" | tee $(BUILD)/bench/error_O2.md

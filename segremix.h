@@ -398,10 +398,43 @@ static double segremix__log1p_pexpm1(double p, double lp, double d)
 
 /* Layer averages of 1/(1+exp(u)), u = u0 + k d on layer k from u at its base to u + d at
    its top, d = dz/z0 > 0. Each layer evaluates whichever of phi and 1-phi is the smaller,
-   so both pure regions come out exactly 0 or 1 where they should. */
+   so both pure regions come out exactly 0 or 1 where they should:
+     mostly coarse (centre u >= 0):  phi     = log1p(p_top  (e^d - 1))/d,  p_top  = 1/(1+e^u_top)
+     mostly fine   (centre u < 0):   1 - phi = log1p(q_base (e^d - 1))/d,  q_base = e^u_base/(1+e^u_base)
+   Cost: e^u at the faces by the geometric recurrence E_{k+1} = E_k e^d, seeded with a
+   fresh exp every 8 faces (so E carries at most ~10 eps of relative error, an error in u
+   of ~10 eps, as the rounding of u itself gives); e^d - 1 once; one log1p a layer, none
+   where its argument x is below 2^-54 (log1p(x) rounds to x there). Faces with |u| > 600
+   take exp directly (it overflows to Inf or underflows to 0 exactly as before, and no
+   subnormal enters the recurrence). For d > 40 the log-sum form never overflows. */
 static void segremix__logistic_layers(int nz, double u0, double d, double *phi)
 {
     int k;
+    if (d <= 40.0) {
+        double em1 = SEGREMIX_EXPM1(d), G = SEGREMIX_EXP(d), inv_d = 1.0 / d;
+        double E = 0.0, En; /* e^u at the base and at the top of layer k */
+        const double tiny = 5.551115123125783e-17; /* 2^-54 */
+        for (k = 0; k <= nz; k++) {
+            double u = u0 + (double)k * d;
+            if ((k & 7) == 0 || SEGREMIX_FABS(u) > 600.0 || SEGREMIX_FABS(u - d) > 600.0)
+                En = SEGREMIX_EXP(u);
+            else
+                En = E * G;
+            if (k > 0) {
+                double ub = u - d, x, v;
+                if (ub + 0.5 * d >= 0.0) {
+                    x = em1 / (1.0 + En);
+                    v = (x < tiny ? x : SEGREMIX_LOG1P(x)) * inv_d;
+                } else {
+                    x = em1 * (E / (1.0 + E));
+                    v = 1.0 - (x < tiny ? x : SEGREMIX_LOG1P(x)) * inv_d;
+                }
+                phi[k - 1] = segremix__min(1.0, segremix__max(0.0, v));
+            }
+            E = En;
+        }
+        return;
+    }
     for (k = 0; k < nz; k++) {
         double ub = u0 + (double)k * d, ut = ub + d;
         if (ub + 0.5 * d >= 0.0) {

@@ -783,7 +783,7 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     st->substeps = 0;
     st->regime = SEGREMIX_REGIME_EXPLICIT;
     st->relax = 1.0;
-    for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
+    if (segremix__outside(nz, phi, 1)) segremix__clip(nz, phi); /* usually nothing to bound */
     if (h == 0.0 || dt == 0.0 || nz == 1) return;
     if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
     if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
@@ -896,21 +896,6 @@ SEGREMIX_DEF size_t segremix_columns_work_size(int nz, int ncol)
    scalar twin above (same expressions, same order), W columns side by side: X[k*W + l]
    is layer k of lane l. Loops over l have a fixed trip count and no branch, so
    compilers vectorise them; the recurrences run along k, W of them at once. */
-static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
-                                 double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
-{
-    int k, l, i, n = nz * SEGREMIX__W;
-    /* fluxes of all faces in one flat loop (face k of lane l at F[k*W + l]), so that the
-       vectoriser if-converts the selects; then the update, as in segremix__seg1 */
-    for (l = 0; l < SEGREMIX__W; l++) F[l] = F[n + l] = 0.0;
-    for (i = SEGREMIX__W; i < n; i++) F[i] = segremix__godunov(X[i - SEGREMIX__W], X[i]);
-    for (k = 0; k < nz; k++) {
-        double *x = X + (size_t)k * SEGREMIX__W;
-        const double *f = F + (size_t)k * SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) x[l] = x[l] - c[l] * (f[l + SEGREMIX__W] - f[l]);
-    }
-}
-
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && \
     SEGREMIX_LANES == 16
 /* GCC/Clang vector extensions: a lane block is two vectors of 8 doubles (split by the
@@ -918,9 +903,65 @@ static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
    four independent chains per loop. Element for element these are the IEEE operations
    of the scalar code, in its order. */
 typedef double segremix__v __attribute__((vector_size(64), aligned(8), may_alias));
+typedef long long segremix__vi __attribute__((vector_size(64), aligned(8), may_alias));
 #define SEGREMIX__L(ptr) (*(const segremix__v *)(const void *)(ptr))
 #define SEGREMIX__S(ptr, v) (*(segremix__v *)(void *)(ptr) = (v))
 #define SEGREMIX__AT(A, k) ((A) + (size_t)(k) * SEGREMIX__W)
+/* m ? x : y element for element (m from a comparison: all ones or all zeros) */
+#define SEGREMIX__SEL(m, x, y) \
+    ((segremix__v)((((segremix__vi)(x)) & (segremix__vi)(m)) | (((segremix__vi)(y)) & ~(segremix__vi)(m))))
+#define SEGREMIX__HAVE_VLANES 1
+
+/* segremix__godunov on 8 lanes, the same selects (a macro: vector arguments would
+   change the ABI on some targets); half is a vector of 0.5 */
+#define SEGREMIX__GODUNOV_V(f, a, b, half)                                            \
+    do {                                                                              \
+        segremix__v m_ = SEGREMIX__SEL((a) > (half), (a), SEGREMIX__SEL((b) < (half), (b), (half))); \
+        segremix__v fm_ = m_ * (m_ - 1.0), fa_ = (a) * ((a) - 1.0), fb_ = (b) * ((b) - 1.0); \
+        (f) = SEGREMIX__SEL((a) <= (b), fm_, SEGREMIX__SEL(fa_ > fb_, fa_, fb_));      \
+    } while (0)
+
+/* segremix__seg1 on the lanes: one pass, the flux of the face below carried along */
+static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
+                                 double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
+{
+    int k;
+    segremix__v c0 = SEGREMIX__L(c), c1 = SEGREMIX__L(c + 8), zero = c0 * 0.0;
+    segremix__v fb0 = zero, fb1 = zero, a0 = SEGREMIX__L(X), a1 = SEGREMIX__L(X + 8), half = zero + 0.5;
+    (void)F;
+    for (k = 1; k < nz; k++) {
+        double *hi = SEGREMIX__AT(X, k);
+        segremix__v b0 = SEGREMIX__L(hi), b1 = SEGREMIX__L(hi + 8), f0, f1;
+        SEGREMIX__GODUNOV_V(f0, a0, b0, half);
+        SEGREMIX__GODUNOV_V(f1, a1, b1, half);
+        SEGREMIX__S(hi - SEGREMIX__W, a0 - c0 * (f0 - fb0));
+        SEGREMIX__S(hi - SEGREMIX__W + 8, a1 - c1 * (f1 - fb1));
+        fb0 = f0;
+        fb1 = f1;
+        a0 = b0;
+        a1 = b1;
+    }
+    SEGREMIX__S(SEGREMIX__AT(X, nz - 1), a0 - c0 * (zero - fb0));
+    SEGREMIX__S(SEGREMIX__AT(X, nz - 1) + 8, a1 - c1 * (zero - fb1));
+}
+
+/* rows of W consecutive values from src (row stride ls) into X, bounded to [0,1] */
+static void segremix__gather_clip(int nz, const double *src, ptrdiff_t ls, double *X)
+{
+    int k;
+    for (k = 0; k < nz; k++) {
+        const double *s = src + (ptrdiff_t)k * ls;
+        double *x = SEGREMIX__AT(X, k);
+        segremix__v v0 = SEGREMIX__L(s), v1 = SEGREMIX__L(s + 8), zero = v0 * 0.0, one = zero + 1.0;
+        /* the next block's lines of this layer, so that its gather finds them near */
+        __builtin_prefetch(s + SEGREMIX__W);
+        __builtin_prefetch(s + SEGREMIX__W + 8);
+        v0 = SEGREMIX__SEL(zero > v0, zero, v0);
+        v1 = SEGREMIX__SEL(zero > v1, zero, v1);
+        SEGREMIX__S(x, SEGREMIX__SEL(one < v0, one, v0));
+        SEGREMIX__S(x + 8, SEGREMIX__SEL(one < v1, one, v1));
+    }
+}
 
 static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r,
                                       double *SEGREMIX__RESTRICT inv)
@@ -1052,6 +1093,21 @@ static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT in
 }
 #undef SEGREMIX__AT
 #else
+static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
+                                 double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
+{
+    int k, l, i, n = nz * SEGREMIX__W;
+    /* fluxes of all faces in one flat loop (face k of lane l at F[k*W + l]), so that the
+       vectoriser if-converts the selects; then the update, as in segremix__seg1 */
+    for (l = 0; l < SEGREMIX__W; l++) F[l] = F[n + l] = 0.0;
+    for (i = SEGREMIX__W; i < n; i++) F[i] = segremix__godunov(X[i - SEGREMIX__W], X[i]);
+    for (k = 0; k < nz; k++) {
+        double *x = X + (size_t)k * SEGREMIX__W;
+        const double *f = F + (size_t)k * SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) x[l] = x[l] - c[l] * (f[l + SEGREMIX__W] - f[l]);
+    }
+}
+
 static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r,
                                       double *SEGREMIX__RESTRICT inv)
 {
@@ -1336,17 +1392,18 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 r8[i] = rr[li];
             }
             /* gather and bound to [0,1] as segremix__advance does first */
+#ifdef SEGREMIX__HAVE_VLANES
             if (whole) {
-                for (k = 0; k < nz; k++)
-                    memcpy(X + (size_t)k * SEGREMIX__W, phi + (ptrdiff_t)k * ls + j0,
-                           SEGREMIX__W * sizeof(double));
-            } else {
+                segremix__gather_clip(nz, phi + j0, ls, X);
+            } else
+#endif
+            {
                 for (i = 0; i < SEGREMIX__W; i++) {
                     const double *src = phi + (ptrdiff_t)(j0 + lane[i < nb ? i : 0]) * cs;
                     for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = src[(ptrdiff_t)k * ls];
                 }
+                segremix__clip(nz * SEGREMIX__W, X);
             }
-            segremix__clip(nz * SEGREMIX__W, X);
             if (w)
                 for (i = 0; i < nb; i++) {
                     int j = j0 + lane[i];

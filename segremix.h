@@ -74,7 +74,8 @@
      Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
-     Order 2 (params.order = 2) is described at segremix_params.
+     Order 2 (params.order = 2) is described at segremix_params; order 1 stays the
+     default because it is the cheapest per call (docs/validation.md compares them).
 
    THREADS
      Every function is reentrant: columns may be stepped from many threads at once, each
@@ -134,10 +135,14 @@ enum {
      S            segregation velocity, >= 0, length/time (the units of h and dt)
      D            remixing diffusivity, >= 0, length^2/time
      order        1 (default): first-order Godunov + backward Euler, Lie splitting per sub-step.
-                  2: limited linear reconstruction (MC limiter) with Heun's method in each
-                  sub-step, and a second-order L-stable TR-BDF2 diffusion stage in Strang
-                  splitting; where TR-BDF2 would leave [0,1] that sub-step falls back to
-                  backward Euler, so every guarantee still holds. Sub-steps use courant/2.
+                  2: second order in z and t. Limited linear reconstruction (MC limiter)
+                  feeds the Godunov flux; each sub-step is the IMEX Runge-Kutta scheme
+                  ARS(2,2,2) (explicit segregation, L-stable implicit diffusion, no
+                  splitting, so the discrete steady state carries no time-step error), or
+                  Heun's method when D == 0. A sub-step whose result would leave [0,1]
+                  (possible at sharp fronts) is redone at first order, so every guarantee
+                  still holds. Sub-steps use courant/2 (the bound for the reconstruction).
+                  About 4x the cost of order 1 per call; 10-100x smaller errors.
      max_substeps cap on the sub-steps of one call, >= 1 (default 64)
      courant      Courant number S tau/dz of a sub-step, in (0, 1] (default 0.9)
      relax_after  S dt/h at or above which the call sets the steady state directly,
@@ -300,8 +305,12 @@ SEGREMIX_DEF segremix_params segremix_params_default(double S, double D)
     return p;
 }
 
-/* Workspace: four arrays of nz+1 doubles (pivots, face fluxes, scratch, second stage). */
+/* Workspace: arrays of nz+1 doubles (pivots, face fluxes, scratch; order 2 needs more). */
+#ifdef SEGREMIX_NO_ORDER2
 #define SEGREMIX__NARR 4
+#else
+#define SEGREMIX__NARR 8
+#endif
 
 SEGREMIX_DEF size_t segremix_work_size(int nz)
 {
@@ -544,7 +553,11 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     if (nz < 1) return SEGREMIX_ERR_SIZE;
     if (!segremix__finite(p->S) || p->S < 0.0 || !segremix__finite(p->D) || p->D < 0.0)
         return SEGREMIX_ERR_PARAMS;
+#ifdef SEGREMIX_NO_ORDER2
     if (p->order != 1) return SEGREMIX_ERR_PARAMS;
+#else
+    if (p->order != 1 && p->order != 2) return SEGREMIX_ERR_PARAMS;
+#endif
     if (p->max_substeps < 1 || !(p->courant > 0.0 && p->courant <= 1.0) ||
         !(p->relax_after > 0.0))
         return SEGREMIX_ERR_PARAMS;
@@ -602,6 +615,10 @@ static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
     memcpy(phi, tmp, (size_t)nz * sizeof(double));
 }
 
+#ifndef SEGREMIX_NO_ORDER2
+static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws);
+#endif
+
 static void segremix__advance(const segremix_params *p, int nz, double h, double dt,
                               double *phi, const double *w, double *ws, segremix_stats *st)
 {
@@ -636,6 +653,11 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
             rest = dt - (double)nsub * tau;
         }
         st->substeps = p->S > 0.0 ? nsub : 0;
+#ifndef SEGREMIX_NO_ORDER2
+        if (p->order == 2)
+            segremix__order2(nz, p->S * tau / dz, p->D * tau / (dz * dz), nsub, phi, ws);
+        else
+#endif
         {
             double c = p->S * tau / dz, r = p->D * tau / (dz * dz);
             int n;
@@ -681,6 +703,113 @@ SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, doubl
     segremix__advance(p, nz, h, dt, phi, w, (double *)work, &st);
     return SEGREMIX_OK;
 }
+
+/* ==== order 2: MUSCL-Godunov reconstruction, Heun or IMEX ARS(2,2,2) ==== */
+#ifndef SEGREMIX_NO_ORDER2
+
+/* Monotonized-central limited slope from the two one-sided differences (odd, symmetric). */
+static double segremix__mc(double a, double b)
+{
+    double m;
+    if (a * b <= 0.0) return 0.0;
+    m = segremix__min(2.0 * SEGREMIX_FABS(a), segremix__min(2.0 * SEGREMIX_FABS(b), 0.5 * SEGREMIX_FABS(a + b)));
+    return a > 0.0 ? m : -m;
+}
+
+/* out = in - c (G_{k+1} - G_k): one forward-Euler step of the Godunov flux evaluated at
+   limited linear reconstructions. The reconstructed face values stay within the
+   neighbours' range, so for c <= 1/2 the step is bounded (a convex combination of two
+   monotone first-order steps on the face values, Zhang & Shu). End layers are flat. */
+static void segremix__muscl(int nz, double c, const double *in, double *out)
+{
+    int k;
+    double gb = 0.0, sl = 0.0;
+    for (k = 1; k < nz; k++) {
+        double sr = k < nz - 1 ? segremix__mc(in[k] - in[k - 1], in[k + 1] - in[k]) : 0.0;
+        double g = segremix__godunov(in[k - 1] + 0.5 * sl, in[k] - 0.5 * sr);
+        out[k - 1] = in[k - 1] - c * (g - gb);
+        gb = g;
+        sl = sr;
+    }
+    out[nz - 1] = in[nz - 1] + c * gb;
+}
+
+/* Heun's method (SSP-RK2) on segremix__muscl: a convex combination of bounded steps. */
+static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2)
+{
+    int k;
+    segremix__muscl(nz, c, phi, t1);
+    segremix__muscl(nz, c, t1, t2);
+    for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
+}
+
+/* out = flux-form explicit diffusion increment r (x_{k+1} - 2 x_k + x_{k-1}), Neumann ends. */
+static void segremix__diff_incr(int nz, double r, const double *x, double *out)
+{
+    int k;
+    double qb = 0.0;
+    for (k = 0; k < nz - 1; k++) {
+        double qt = r * (x[k + 1] - x[k]);
+        out[k] = qt - qb;
+        qb = qt;
+    }
+    out[nz - 1] = -qb;
+}
+
+/* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
+   explicit MUSCL-Godunov segregation, implicit L-stable diffusion, second order, unsplit,
+   and a steady state of the full discrete operator is a fixed point (no splitting error
+   at steady state). gamma = 1 - 1/sqrt 2, delta = 1 - 1/(2 gamma):
+       U2 = u + gamma E(u) + gamma tau B(U2)
+       u' = u + delta E(u) + (1-delta) E(U2) + (1-gamma) tau B(U2) + gamma tau B(u')
+   E the explicit segregation increment (c = S tau/dz), B the diffusion. Both implicit
+   stages use the same pivots (inv, for gamma r). Every stage is in flux form, so mass is
+   conserved; pure phases stay pure. Where u' leaves [0,1] (delta < 0 makes the
+   explicit combination non-convex at sharp fronts), the sub-step is redone at first order
+   (Godunov + backward Euler, pivots inv_be built on first use). */
+static void segremix__ars222(int nz, double c, double r, double *u, const double *inv,
+                             double *inv_be, int *have_be, double *ws)
+{
+    const double gam = 1.0 - 0.70710678118654752, del = 1.0 - 1.0 / (2.0 * gam);
+    double *q = ws, *save = ws + (nz + 1), *a0 = ws + 2 * (nz + 1), *u2 = ws + 3 * (nz + 1);
+    double *a2 = ws + 4 * (nz + 1), *b2 = ws + 5 * (nz + 1);
+    int k, ok = 1;
+    memcpy(save, u, (size_t)nz * sizeof(double));
+    segremix__muscl(nz, c, save, a0);
+    for (k = 0; k < nz; k++) a0[k] -= save[k];
+    for (k = 0; k < nz; k++) u2[k] = save[k] + gam * a0[k];
+    segremix__be_solve(nz, inv, u2, q);
+    segremix__muscl(nz, c, u2, a2);
+    for (k = 0; k < nz; k++) a2[k] -= u2[k];
+    segremix__diff_incr(nz, r, u2, b2);
+    for (k = 0; k < nz; k++)
+        u[k] = save[k] + del * a0[k] + (1.0 - del) * a2[k] + (1.0 - gam) * b2[k];
+    segremix__be_solve(nz, inv, u, q);
+    for (k = 0; k < nz; k++)
+        if (!(u[k] >= -1e-14 && u[k] <= 1.0 + 1e-14)) ok = 0;
+    if (!ok) {
+        if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
+        memcpy(u, save, (size_t)nz * sizeof(double));
+        segremix__seg1(nz, c, u);
+        segremix__be_solve(nz, inv_be, u, q);
+    }
+}
+
+/* nsub second-order sub-steps, c = S tau/dz <= 1/2, r = D tau/dz^2: Heun when D == 0,
+   ARS(2,2,2) otherwise. */
+static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws)
+{
+    const double gam = 1.0 - 0.70710678118654752;
+    double *inv = ws, *inv_be = ws + (nz + 1), *rest = ws + 2 * (nz + 1);
+    int n, have_be = 0;
+    if (r <= 0.0) {
+        for (n = 0; n < nsub; n++) segremix__seg2(nz, c, phi, rest, rest + (nz + 1));
+        return;
+    }
+    segremix__be_pivots(nz, gam * r, inv);
+    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, phi, inv, inv_be, &have_be, rest);
+}
+#endif /* SEGREMIX_NO_ORDER2 */
 
 /* ==== exact solutions: implementation ==== */
 #ifndef SEGREMIX_NO_EXACT

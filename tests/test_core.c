@@ -15,6 +15,15 @@ static double urand(void)
     return (double)(rng_state >> 11) * (1.0 / 9007199254740992.0);
 }
 
+/* the scheme under test: every guarantee is proven for order 1 and for order 2 */
+static int g_order = 1;
+static segremix_params P(double S, double D)
+{
+    segremix_params p = segremix_params_default(S, D);
+    p.order = g_order;
+    return p;
+}
+
 /* the kinds of column a host throws at us */
 static void fill(double *phi, int nz, int kind)
 {
@@ -85,7 +94,7 @@ static void test_mass_bounds(void *work)
                 for (kind = 0; kind < 6; kind++) {
                     int nz = nzs[i], k;
                     double h = 0.7, dt = dts[j], m0, m1, rel;
-                    segremix_params p = segremix_params_default(1.3, Ds[l]);
+                    segremix_params p = P(1.3, Ds[l]);
                     fill(phi, nz, kind);
                     m0 = sum(phi, nz);
                     if (segremix_step(&p, nz, h, dt, phi, NULL, work) != SEGREMIX_OK) all_ok = 0;
@@ -123,7 +132,7 @@ static void test_big_diffusion_mass(void *work)
     int kind;
     for (r = 1e-3; r <= 1e12; r *= 10.0)
         for (kind = 1; kind < 6; kind++) {
-            segremix_params p = segremix_params_default(0.0, 1.0);
+            segremix_params p = P(0.0, 1.0);
             double m0, m1;
             int nz = 100;
             double dt = r / (nz * nz); /* h = 1: D dt nz^2/h^2 = r */
@@ -144,7 +153,7 @@ static void test_pure_phases(void *work)
         for (j = 0; j < (int)(sizeof dts / sizeof dts[0]); j++)
             for (l = 0; l < (int)(sizeof Ds / sizeof Ds[0]); l++)
                 for (i = 0; i < 2; i++) {
-                    segremix_params p = segremix_params_default(2.0, Ds[l]);
+                    segremix_params p = P(2.0, Ds[l]);
                     int k, nz = 50;
                     for (k = 0; k < nz; k++) phi[k] = (double)v;
                     random_w(w, nz, 1.0, dts[j], 3.0);
@@ -157,7 +166,7 @@ static void test_pure_phases(void *work)
     CHECK(all, "phi == 0 and phi == 1 stay pure bit for bit, with and without w, every dt and D");
     {
         /* S = D = 0 with w = NULL is the identity */
-        segremix_params p = segremix_params_default(0.0, 0.0);
+        segremix_params p = P(0.0, 0.0);
         double a[50], b[50];
         int k;
         for (k = 0; k < 50; k++) a[k] = b[k] = urand();
@@ -167,7 +176,7 @@ static void test_pure_phases(void *work)
     }
     {
         /* uniform non-pure column under a pure remap (S = D = 0) stays uniform bit for bit */
-        segremix_params p = segremix_params_default(0.0, 0.0);
+        segremix_params p = P(0.0, 0.0);
         int k, same = 1;
         for (k = 0; k < 50; k++) phi[k] = 0.3;
         random_w(w, 50, 1.0, 0.01, 10.0);
@@ -186,7 +195,7 @@ static void test_symmetry(void *work)
         for (l = 0; l < (int)(sizeof Ds / sizeof Ds[0]); l++)
             for (kind = 0; kind < 12; kind++) {
                 int nz = 64, k;
-                segremix_params p = segremix_params_default(1.0, Ds[l]);
+                segremix_params p = P(1.0, Ds[l]);
                 int usew = kind >= 6;
                 fill(a, nz, kind);
                 for (k = 0; k < nz; k++) b[nz - 1 - k] = 1.0 - a[k];
@@ -214,7 +223,7 @@ static void test_stiff(void *work)
         for (kind = 0; kind < 6; kind++) {
             int nz = 100;
             double h = 1e-3, S = 1.0, dt = cour * h / (S * nz), m0, m1;
-            segremix_params p = segremix_params_default(S, 0.05 * S * h);
+            segremix_params p = P(S, 0.05 * S * h);
             segremix_stats st = {0, 0, 0.0};
             fill(phi, nz, kind);
             m0 = sum(phi, nz);
@@ -236,8 +245,8 @@ static void test_stiff(void *work)
     CHECK(worst_eq <= 1e-13, "S dt/h >= 100: the column is the steady state (3.4) with its own mean, worst %.3g", worst_eq);
     {
         /* relaxation limit: theta -> 0 continuously as S dt/h grows below relax_after */
-        segremix_params p = segremix_params_default(1.0, 0.05);
-        segremix_stats st;
+        segremix_params p = P(1.0, 0.05);
+        segremix_stats st = {0, 0, 0.0};
         int nz = 100, k;
         double e = 0.0;
         fill(phi, nz, 4);
@@ -310,7 +319,7 @@ static void test_stateless(void)
     double a[80], b[80], w[81];
     size_t n = segremix_work_size(80);
     unsigned char *w1 = (unsigned char *)malloc(n), *w2 = (unsigned char *)malloc(n);
-    segremix_params p = segremix_params_default(1.0, 0.02);
+    segremix_params p = P(1.0, 0.02);
     int k, s;
     memset(w1, 0, n);
     memset(w2, 0xff, n); /* NaN patterns */
@@ -335,13 +344,17 @@ int main(int argc, char **argv)
 {
     void *work = malloc(segremix_work_size(200));
     test_init(argc, argv);
-    test_mass_bounds(work);
-    test_big_diffusion_mass(work);
-    test_pure_phases(work);
-    test_symmetry(work);
-    test_stiff(work);
+    for (g_order = 1; g_order <= 2; g_order++) {
+        printf("order %d:\n", g_order);
+        test_mass_bounds(work);
+        test_big_diffusion_mass(work);
+        test_pure_phases(work);
+        test_symmetry(work);
+        test_stiff(work);
+        test_stateless();
+    }
+    g_order = 1;
     test_bad_input(work);
-    test_stateless();
     free(work);
     return test_summary(argv[0]);
 }

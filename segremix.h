@@ -290,6 +290,14 @@ static int segremix__finite(double x)
     return ((u >> 52) & 0x7ffu) != 0x7ffu;
 }
 
+/* NaN test on the bit pattern, for the same reason. */
+static int segremix__isnan(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return (u & 0x7fffffffffffffffu) > 0x7ff0000000000000u;
+}
+
 static double segremix__min(double a, double b) { return a < b ? a : b; }
 static double segremix__max(double a, double b) { return a > b ? a : b; }
 
@@ -415,7 +423,7 @@ SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *p
 {
     if (!phi) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
-    if (z0 != z0 || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
+    if (segremix__isnan(z0) || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(phim) || phim < -SEGREMIX_PHI_TOL || phim > 1.0 + SEGREMIX_PHI_TOL)
         return SEGREMIX_ERR_PHI;
     segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, phim)), phi);
@@ -558,8 +566,8 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
 #else
     if (p->order != 1 && p->order != 2) return SEGREMIX_ERR_PARAMS;
 #endif
-    if (p->max_substeps < 1 || !(p->courant > 0.0 && p->courant <= 1.0) ||
-        !(p->relax_after > 0.0))
+    if (p->max_substeps < 1 || !segremix__finite(p->courant) || !(p->courant > 0.0) ||
+        p->courant > 1.0 || segremix__isnan(p->relax_after) || !(p->relax_after > 0.0))
         return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(h) || h < 0.0) return SEGREMIX_ERR_DEPTH;
     if (!segremix__finite(dt) || dt < 0.0) return SEGREMIX_ERR_DT;

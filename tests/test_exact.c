@@ -109,7 +109,7 @@ static void test_steady(void)
             for (k = 0; k < 40; k++) {
                 segremix_exact s;
                 double v;
-                s.kind = SEGREMIX_EXACT_HOMOGENEOUS; /* T = +Inf of a homogeneous start */
+                /* T = +Inf of a homogeneous start is the steady state */
                 segremix_exact_init(&s, SEGREMIX_EXACT_HOMOGENEOUS, pm, z0);
                 v = gauss_avg(&s, HUGE_VAL, (double)k / 40.0, (double)(k + 1) / 40.0, 8);
                 eb = fmax(eb, absd(v - cells[k]));
@@ -319,6 +319,28 @@ static void test_shocks(void)
             CHECK(e < 1e-6, "continuous through the triple point: %.2e", e);
             CHECK(point1(&s, tp + 0.1, 0.69) == 1.0 && point1(&s, tp + 0.1, 0.71) == 0.0, "z3 = 1 - z_r");
         }
+    }
+    /* D = 0 layer averages against the midpoint rule on 2000 points per layer: each jump
+       inside a layer costs at most 1/2000 of it, the fan is linear (exact) */
+    {
+        static const int kk[3] = {SEGREMIX_EXACT_HOMOGENEOUS, SEGREMIX_EXACT_NORMAL, SEGREMIX_EXACT_NORMAL};
+        static const double pp[3] = {0.35, 0.3, 0.7};
+        double e = 0.0, zq[2000], pq[2000];
+        int a, j, q;
+        for (a = 0; a < 3; a++) {
+            segremix_exact_init(&s, kk[a], pp[a], 0.0);
+            for (it = 0; it < 8; it++) {
+                segremix_exact_cells(&s, Ts[it], 20, c);
+                for (j = 0; j < 20; j++) {
+                    double m = 0.0;
+                    for (q = 0; q < 2000; q++) zq[q] = ((double)j + ((double)q + 0.5) / 2000.0) / 20.0;
+                    segremix_exact_point(&s, Ts[it], 2000, zq, pq);
+                    for (q = 0; q < 2000; q++) m += pq[q] / 2000.0;
+                    e = fmax(e, absd(m - c[j]));
+                }
+            }
+        }
+        CHECK(e <= 1e-3, "D = 0 layer averages vs midpoint rule: %.2e (bound 2 jumps x 1/2000)", e);
     }
     segremix_exact_init(&s, SEGREMIX_EXACT_REVERSE, 0.3, 0.0);
     p = point1(&s, 7.0, 0.29);

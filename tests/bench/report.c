@@ -59,7 +59,7 @@ static double time_run(const segremix_exact *ex, double D, int order, int nz, do
     double *phi = (double *)malloc(sizeof(double) * (size_t)nz);
     void *work = malloc(segremix_work_size(nz));
     segremix_params p = segremix_params_default(1.0, D);
-    long nsteps = lround(tend / dt), reps = 1, r;
+    long nsteps = lround(tend / dt) < 1 ? 1 : lround(tend / dt), reps = 1, r;
     double best = 1e30;
     int trial;
     p.order = order;
@@ -97,15 +97,16 @@ static void errors(const segremix_exact *ex, double D, int order, int nz, double
     double *e = (double *)malloc(sizeof(double) * (size_t)nz);
     void *work = malloc(segremix_work_size(nz));
     segremix_params p = segremix_params_default(1.0, D);
-    double dt = cdt / (double)nz;
-    long n = 0;
+    double dtn = cdt / (double)nz, tprev = 0.0;
     int it, k;
     p.order = order;
     segremix_exact_cells(ex, 0.0, nz, phi);
     for (it = 0; it < NT; it++) {
-        long nt = lround(ts[it] / dt);
-        advance(&p, nz, dt, nt - n, phi, work);
-        n = nt;
+        /* equal steps of about dtn that end exactly on ts[it] */
+        long m = lround((ts[it] - tprev) / dtn);
+        if (m < 1) m = 1;
+        advance(&p, nz, (ts[it] - tprev) / (double)m, m, phi, work);
+        tprev = ts[it];
         segremix_exact_cells(ex, ts[it], nz, e);
         err[it] = l1(phi, e, nz);
         if (prof1 && it == 2)
@@ -483,7 +484,8 @@ int main(int argc, char **argv)
                 "Set-up for every table: S_r = 1, unit depth, dt = 0.5/nz (a host Courant number S dt/dz\n"
                 "of 0.5), default parameters otherwise (courant 0.9, max_substeps 64), order 1 and order 2\n"
                 "(`params.order = 2`). L1 is the mean over layers of |phi - phi_exact|. Times are the\n"
-                "minimum over three trials of repeated whole runs of one column to t = 1.\n\n",
+                "minimum over three trials of repeated whole runs of one column to t = 1; on a shared\n"
+                "machine they still vary by some tens of per cent from run to run.\n\n",
             machine);
 
     /* ---- conclusions need the numbers first */
@@ -491,7 +493,7 @@ int main(int argc, char **argv)
         /* orders: slopes at t = 1 over nz 100..1600 (D > 0), 25..1600 (D = 0) */
         double smin[2][2] = {{9, 9}, {9, 9}}, smax[2][2] = {{0, 0}, {0, 0}}, s2h[2] = {9, 0};
         double s2g[2] = {9, 0};
-        int cnt;
+        int cnt, nround = 0;
         for (order = 0; order < 2; order++)
             for (ik = 0; ik < 3; ik++)
                 for (ip = 0; ip < 2; ip++)
@@ -505,6 +507,7 @@ int main(int argc, char **argv)
                             }
                             if (exact) continue;
                             s = slope(col, id > 0 ? 2 : 0, NLEV - 1);
+                            if (col[NLEV - 1] < 1e-10) { nround++; continue; } /* converges to round-off */
                             smin[order][id > 0] = fmin(smin[order][id > 0], s);
                             smax[order][id > 0] = fmax(smax[order][id > 0], s);
                             if (order == 1 && id > 0 && ik == 0) { s2h[0] = fmin(s2h[0], s); s2h[1] = fmax(s2h[1], s); }
@@ -512,15 +515,18 @@ int main(int argc, char **argv)
                         }
         fprintf(md, "## Conclusions\n\n");
         fprintf(md, "1. **Measured orders** (least-squares slope of ln L1 against ln nz; nz = 100..1600 for\n"
-                    "   D_r > 0, 25..1600 for D_r = 0; all 24 cases x 4 times; table below). Order 1:\n"
+                    "   D_r > 0, 25..1600 for D_r = 0; all 24 cases x 4 times x 2 orders; table below). Order 1:\n"
                     "   %.2f to %.2f without shocks (D_r > 0), %.2f to %.2f with shocks (D_r = 0). Order 2:\n"
                     "   %.2f to %.2f from the smooth homogeneous start, %.2f to %.2f from the discontinuous\n"
-                    "   graded starts, %.2f to %.2f with shocks (D_r = 0). Order 2 falls below 1.8 only where the\n"
-                    "   data are not smooth: the first instants after a jump with strong remixing\n"
-                    "   (D_r = 0.5, t <= 1), where its time error at the boundaries, not the space error,\n"
-                    "   dominates at dt = 0.5/nz (it is second order at dt = 0.005/nz, see below).\n\n",
+                    "   graded starts, %.2f to %.2f with shocks (D_r = 0). Not in these ranges: the cases the step\n"
+                    "   reproduces to round-off (`exact` in the table) and %d in which the error itself falls to\n"
+                    "   round-off at nz = 1600 (normal grading z_r = 0.7, D_r = 0, t = 2 > t_p: the final shock\n"
+                    "   z = 0.3 is reached; slopes of 5 to 7). Order 2 falls below 1.8 only where the data are\n"
+                    "   not smooth: shocks, and the first instants after a jump with strong remixing\n"
+                    "   (D_r = 0.5, t <= 1), where its time error next to the walls, not the space error,\n"
+                    "   dominates at dt = 0.5/nz (item 4).\n\n",
                 smin[0][1], smax[0][1], smin[0][0], smax[0][0], s2h[0], s2h[1], s2g[0], s2g[1],
-                smin[1][0], smax[1][0]);
+                smin[1][0], smax[1][0], nround);
         /* winner at accuracies, homogeneous 0.55 D 0.1 t 1 and each family at D_r = 0.1, 0.02 */
         fprintf(md, "2. **Which option wins** (run time to reach a given L1 at t = 1, log-log interpolation\n"
                     "   of the work-precision data; `-` = not reached within nz <= 1600):\n\n");
@@ -557,30 +563,41 @@ int main(int argc, char **argv)
         fprintf(md, "\n");
         /* best error in 1 ms: homogeneous 0.55 D 0.1 t 1, nz on a fine ladder, dt*nz in a set */
         {
-            static const double cdts[5] = {0.25, 0.5, 1.0, 2.0, 4.0};
+            static const double cdts[7] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
             segremix_exact ex;
             double best[2] = {1, 1}, bnz[2] = {0, 0}, bc[2] = {0, 0}, btm[2] = {0, 0};
+            double bc_e[2][7], bc_nz[2][7];
             int j, c;
             segremix_exact_init(&ex, SEGREMIX_EXACT_HOMOGENEOUS, 0.55, 0.1);
             for (order = 1; order <= 2; order++)
-                for (j = 0; j <= 24; j++) {
-                    int nz = (int)lround(25.0 * pow(2.0, (double)j / 4.0));
-                    for (c = 0; c < 5; c++) {
+                for (c = 0; c < 7; c++) {
+                    bc_e[order - 1][c] = 1.0;
+                    bc_nz[order - 1][c] = 0.0;
+                    for (j = 0; j <= 24; j++) {
+                        int nz = (int)lround(25.0 * pow(2.0, (double)j / 4.0));
                         double tm = time_run(&ex, 0.1, order, nz, cdts[c] / (double)nz, 1.0), e[NT];
-                        if (tm > 1e-3) continue;
+                        if (tm > 1e-3) break; /* the time grows with nz */
                         errors(&ex, 0.1, order, nz, cdts[c], e, NULL);
+                        if (e[2] < bc_e[order - 1][c]) { bc_e[order - 1][c] = e[2]; bc_nz[order - 1][c] = nz; }
                         if (e[2] < best[order - 1]) {
                             best[order - 1] = e[2]; bnz[order - 1] = nz; bc[order - 1] = cdts[c]; btm[order - 1] = tm;
                         }
                     }
                 }
             fprintf(md, "3. **Best L1 in 1 ms of run time per column** (homogeneous phi_m = 0.55, D_r = 0.1,\n"
-                        "   t = 1; nz from 25 to 1600 in steps of 2^(1/4), dt*nz in {0.25, 0.5, 1, 2, 4}, all runs\n"
-                        "   that take <= 1 ms): order 1 reaches L1 = %.2e (nz = %.0f, dt = %.2g/nz, %.3f ms);\n"
-                        "   order 2 reaches L1 = %.2e (nz = %.0f, dt = %.2g/nz, %.3f ms), %.0f times smaller.\n\n",
+                        "   t = 1; nz from 25 up in steps of 2^(1/4), host dt = c/nz with c in {0.25, ..., 16}, every\n"
+                        "   run that takes <= 1 ms): order 1 reaches L1 = %.2e (nz = %.0f, dt = %.3g/nz, %.3f ms);\n"
+                        "   order 2 reaches L1 = %.2e (nz = %.0f, dt = %.3g/nz, %.3f ms), %.0f times smaller.\n"
+                        "   The host step matters little for the error at a given nz (the sub-steps keep the\n"
+                        "   segregation Courant number at 0.9, order 2 at 0.45) but a larger one makes fewer calls;\n"
+                        "   the best L1 within 1 ms for each host step dt = c/nz:\n\n"
+                        "   | dt*nz | order 1: best L1 in 1 ms (nz) | order 2: best L1 in 1 ms (nz) |\n   |---|---|---|\n",
                     best[0], bnz[0], bc[0], 1e3 * btm[0], best[1], bnz[1], bc[1], 1e3 * btm[1], best[0] / best[1]);
-            printf("best L1 in 1 ms (homogeneous 0.55, D_r 0.1, t 1): order 1 %.3e (nz %.0f, dt %.2g/nz, %.3f ms), "
-                   "order 2 %.3e (nz %.0f, dt %.2g/nz, %.3f ms)\n",
+            for (c = 0; c < 7; c++)
+                fprintf(md, "   | %g | %.2e (%.0f) | %.2e (%.0f) |\n", cdts[c], bc_e[0][c], bc_nz[0][c], bc_e[1][c], bc_nz[1][c]);
+            fprintf(md, "\n");
+            printf("best L1 in 1 ms (homogeneous 0.55, D_r 0.1, t 1): order 1 %.3e (nz %.0f, dt %.3g/nz, %.3f ms), "
+                   "order 2 %.3e (nz %.0f, dt %.3g/nz, %.3f ms)\n",
                    best[0], bnz[0], bc[0], 1e3 * btm[0], best[1], bnz[1], bc[1], 1e3 * btm[1]);
         }
         /* where the error comes from */
@@ -608,11 +625,11 @@ int main(int argc, char **argv)
                         "     %.0f%% of the L1 error lies in the 10%% of layers next to the base and the surface\n"
                         "     (which hold the boundary layers created by the incompatible start).\n",
                     100.0 * edge / tot);
-            fprintf(md, "   - *Splitting and time stepping*: same case, nz = 200: L1 = %.2e at dt = 0.5/nz and\n"
-                        "     %.2e at dt = 0.05/nz for order 1, so %.0f%% of the order-1 error is temporal (Lie\n"
-                        "     splitting and backward Euler) at the default dt; for order 2, %.2e and %.2e\n"
-                        "     (%.0f%% temporal).\n",
-                    e05[2], e005[2], 100.0 * (1.0 - e005[2] / e05[2]), e2a[2], e2b[2],
+            fprintf(md, "   - *Splitting and time stepping*: same case, nz = 200: order 1 gives L1 = %.2e at\n"
+                        "     dt = 0.5/nz and %.2e at dt = 0.05/nz (a %.1f%% change), order 2 %.2e and %.2e\n"
+                        "     (%.1f%%): at dt = 0.5/nz the error is spatial (upwind numerical diffusion for order\n"
+                        "     1); the splitting error of the explicit/implicit sub-steps is not what limits it.\n",
+                    e05[2], e005[2], 100.0 * fabs(1.0 - e005[2] / e05[2]), e2a[2], e2b[2],
                     100.0 * fabs(1.0 - e2b[2] / e2a[2]));
             errors(&ex, 0.1, 2, 200, 0.5, e2a, NULL);
             {

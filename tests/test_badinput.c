@@ -1,0 +1,373 @@
+/* tests/test_badinput.c - every public entry point, every argument, bad values.
+ *
+ * For each call with one bad argument (all others valid and non-trivial) the
+ * test checks the documented code, and that nothing was written: phi, w, the
+ * workspace and the stats struct live in one arena that is compared bit for
+ * bit (memcmp) with a snapshot taken before the call. Aliasing cases pass
+ * pointers into the same arena. */
+#define SEGREMIX_IMPLEMENTATION
+#include "segremix.h"
+#include "test.h"
+#include "stab_common.h"
+#include <limits.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#define NZ 16
+
+/* arena: [phi NZ doubles][w NZ+1 doubles][work WS bytes + slack][stats] */
+typedef struct arena {
+    unsigned char *base, *snap;
+    size_t bytes, ws;
+    double *phi, *w;
+    unsigned char *work;
+    segremix_stats *stats;
+} arena;
+
+static void arena_init(arena *a)
+{
+    size_t off_w = NZ * sizeof(double), off_work = off_w + (NZ + 1) * sizeof(double), off_st;
+    a->ws = segremix_work_size(NZ);
+    off_st = off_work + ((a->ws + 64 + 15) / 16) * 16;
+    a->bytes = off_st + sizeof(segremix_stats);
+    a->base = (unsigned char *)malloc(a->bytes);
+    a->snap = (unsigned char *)malloc(a->bytes);
+    if (!a->base || !a->snap) abort();
+    a->phi = (double *)(void *)a->base;
+    a->w = (double *)(void *)(a->base + off_w);
+    a->work = a->base + off_work;
+    a->stats = (segremix_stats *)(void *)(a->base + off_st);
+}
+
+/* valid, non-trivial state: a random column, w varying face to face, work
+ * and stats filled with a byte pattern so any write shows. */
+static void arena_fill(arena *a)
+{
+    int k;
+    stab_profile(STAB_RANDOM, a->phi, NZ, 42u);
+    for (k = 0; k <= NZ; k++) a->w[k] = 0.002 * sin(1.0 + 2.0 * k);
+    memset(a->work, 0xA5, a->bytes - (size_t)(a->work - a->base));
+    memset(a->stats, 0x5A, sizeof(segremix_stats));
+}
+static void arena_snap(arena *a) { memcpy(a->snap, a->base, a->bytes); }
+static int arena_same(const arena *a) { return memcmp(a->snap, a->base, a->bytes) == 0; }
+
+static segremix_params good_params(void)
+{
+    return segremix_params_default(0.05, 1e-3);
+}
+
+/* the call under test: step_ex, or step (then work_bytes and stats unused) */
+static int call(int ex, const segremix_params *p, int nz, double h, double dt, double *phi, const double *w,
+                void *work, size_t wb, segremix_stats *st)
+{
+    if (ex) return segremix_step_ex(p, nz, h, dt, phi, w, work, wb, st);
+    return segremix_step(p, nz, h, dt, phi, w, work);
+}
+
+static void expect_err(arena *a, int ex, const char *what, int want, const segremix_params *p, int nz, double h,
+                       double dt, double *phi, const double *w, void *work, size_t wb, segremix_stats *st)
+{
+    int rc;
+    arena_snap(a);
+    rc = call(ex, p, nz, h, dt, phi, w, work, wb, st);
+    CHECK(rc == want, "%s %s: code %d (%s), want %d (%s)", ex ? "step_ex" : "step", what, rc,
+          segremix_result_string(rc), want, segremix_result_string(want));
+    CHECK(arena_same(a), "%s %s: phi, w, work and stats untouched bit for bit", ex ? "step_ex" : "step", what);
+}
+
+/* an accepted call: OK and the result in [0,1] */
+static void expect_ok(arena *a, int ex, const char *what, const segremix_params *p, int nz, double h, double dt,
+                      double *phi, const double *w, void *work, size_t wb, segremix_stats *st)
+{
+    int rc = call(ex, p, nz, h, dt, phi, w, work, wb, st);
+    CHECK(rc == SEGREMIX_OK, "%s %s: accepted (code %d %s)", ex ? "step_ex" : "step", what, rc,
+          segremix_result_string(rc));
+    CHECK(stab_in_unit(a->phi, NZ), "%s %s: result in [0,1]", ex ? "step_ex" : "step", what);
+}
+
+static void bad_step(int ex)
+{
+    arena a;
+    segremix_params p;
+    double nan = strtod("nan", NULL), inf = HUGE_VAL, tol = SEGREMIX_PHI_TOL;
+    double badf[5];
+    int i, k;
+    char what[96];
+    arena_init(&a);
+    badf[0] = nan; badf[1] = inf; badf[2] = -inf; badf[3] = -1.0; badf[4] = -DBL_MIN;
+
+#define ARGS_OK &p, NZ, 1.0, 0.5, a.phi, a.w, a.work, a.ws, a.stats
+    /* NULL pointers */
+    arena_fill(&a); p = good_params();
+    expect_err(&a, ex, "p NULL", SEGREMIX_ERR_NULL, NULL, NZ, 1.0, 0.5, a.phi, a.w, a.work, a.ws, a.stats);
+    expect_err(&a, ex, "phi NULL", SEGREMIX_ERR_NULL, &p, NZ, 1.0, 0.5, NULL, a.w, a.work, a.ws, a.stats);
+    expect_err(&a, ex, "work NULL", SEGREMIX_ERR_NULL, &p, NZ, 1.0, 0.5, a.phi, a.w, NULL, a.ws, a.stats);
+    /* sizes */
+    expect_err(&a, ex, "nz 0", SEGREMIX_ERR_SIZE, &p, 0, 1.0, 0.5, a.phi, a.w, a.work, a.ws, a.stats);
+    expect_err(&a, ex, "nz -1", SEGREMIX_ERR_SIZE, &p, -1, 1.0, 0.5, a.phi, a.w, a.work, a.ws, a.stats);
+    expect_err(&a, ex, "nz INT_MIN", SEGREMIX_ERR_SIZE, &p, INT_MIN, 1.0, 0.5, a.phi, a.w, a.work, a.ws, a.stats);
+    /* depth and dt */
+    for (i = 0; i < 5; i++) {
+        sprintf(what, "h = %g", badf[i]);
+        expect_err(&a, ex, what, SEGREMIX_ERR_DEPTH, &p, NZ, badf[i], 0.5, a.phi, a.w, a.work, a.ws, a.stats);
+        sprintf(what, "dt = %g", badf[i]);
+        expect_err(&a, ex, what, SEGREMIX_ERR_DT, &p, NZ, 1.0, badf[i], a.phi, a.w, a.work, a.ws, a.stats);
+    }
+    /* h = +0, -0 and dt = +0, -0: OK, nothing done */
+    {
+        static const double zeros[] = {0.0, -0.0};
+        int z;
+        for (z = 0; z < 2; z++) {
+            int rc;
+            arena_snap(&a);
+            rc = call(ex, &p, NZ, zeros[z], 0.5, a.phi, a.w, a.work, a.ws, NULL);
+            CHECK(rc == SEGREMIX_OK && memcmp(a.base, a.snap, NZ * sizeof(double)) == 0,
+                  "%s h=%g: OK (%d) and phi unchanged", ex ? "step_ex" : "step", zeros[z], rc);
+            rc = call(ex, &p, NZ, 1.0, zeros[z], a.phi, a.w, a.work, a.ws, NULL);
+            CHECK(rc == SEGREMIX_OK && memcmp(a.base, a.snap, NZ * sizeof(double)) == 0,
+                  "%s dt=%g: OK (%d) and phi unchanged", ex ? "step_ex" : "step", zeros[z], rc);
+        }
+    }
+    /* parameters: S, D negative or non-finite */
+    for (i = 0; i < 5; i++) {
+        p = good_params(); p.S = badf[i];
+        sprintf(what, "S = %g", badf[i]);
+        expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        p = good_params(); p.D = badf[i];
+        sprintf(what, "D = %g", badf[i]);
+        expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        p = good_params(); p.courant = badf[i];
+        sprintf(what, "courant = %g", badf[i]);
+        expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        p = good_params(); p.relax_after = badf[i];
+        sprintf(what, "relax_after = %g", badf[i]);
+        if (i != 1) expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK); /* +inf: never relax, valid */
+    }
+    {
+        static const double courants[] = {0.0, -0.0, 1.0000000000000002, 1.5};
+        static const int orders[] = {0, 3, -1, INT_MAX, INT_MIN};
+        static const int caps[] = {0, -1, INT_MIN};
+        for (i = 0; i < 4; i++) {
+            p = good_params(); p.courant = courants[i];
+            sprintf(what, "courant = %.17g", courants[i]);
+            expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        }
+        for (i = 0; i < 5; i++) {
+            p = good_params(); p.order = orders[i];
+            sprintf(what, "order = %d", orders[i]);
+            expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        }
+        for (i = 0; i < 3; i++) {
+            p = good_params(); p.max_substeps = caps[i];
+            sprintf(what, "max_substeps = %d", caps[i]);
+            expect_err(&a, ex, what, SEGREMIX_ERR_PARAMS, ARGS_OK);
+        }
+    }
+    p = good_params();
+    /* phi: NaN, Inf, outside [0,1] by more than the tolerance, at the base, middle and surface */
+    {
+        double badphi[7];
+        int where[3];
+        where[0] = 0; where[1] = NZ / 2; where[2] = NZ - 1;
+        badphi[0] = nan; badphi[1] = inf; badphi[2] = -inf; badphi[3] = -2.0 * tol; badphi[4] = 1.0 + 2.0 * tol;
+        badphi[5] = -0.5; badphi[6] = 2.0;
+        for (i = 0; i < 7; i++)
+            for (k = 0; k < 3; k++) {
+                arena_fill(&a);
+                a.phi[where[k]] = badphi[i];
+                sprintf(what, "phi[%d] = %.17g", where[k], badphi[i]);
+                expect_err(&a, ex, what, SEGREMIX_ERR_PHI, ARGS_OK);
+            }
+        /* within the tolerance: accepted, result in [0,1] and mass within the clip */
+        for (k = 0; k < 3; k++) {
+            double v[4];
+            int j;
+            v[0] = -0.5 * tol; v[1] = 1.0 + 0.5 * tol; v[2] = -0.0; v[3] = -4.9406564584124654e-324;
+            for (j = 0; j < 4; j++) {
+                long double m0;
+                arena_fill(&a);
+                a.phi[where[k]] = v[j];
+                m0 = stab_sum(a.phi, NZ);
+                sprintf(what, "phi[%d] = %.17g (within tolerance)", where[k], v[j]);
+                expect_ok(&a, ex, what, ARGS_OK);
+                CHECK((double)fabsl(stab_sum(a.phi, NZ) - m0) <= tol + 1e3 * NZ * STAB_EPS,
+                      "%s %s: mass changes only by the clip (%.3g)", ex ? "step_ex" : "step", what,
+                      (double)fabsl(stab_sum(a.phi, NZ) - m0));
+            }
+        }
+    }
+    /* w: non-finite at an interior face, a zero or negative intermediate thickness */
+    {
+        double badw[3];
+        badw[0] = nan; badw[1] = inf; badw[2] = -inf;
+        for (i = 0; i < 3; i++) {
+            arena_fill(&a); a.w[1] = badw[i];
+            sprintf(what, "w[1] = %g", badw[i]);
+            expect_err(&a, ex, what, SEGREMIX_ERR_W, ARGS_OK);
+            arena_fill(&a); a.w[NZ - 1] = badw[i];
+            sprintf(what, "w[nz-1] = %g", badw[i]);
+            expect_err(&a, ex, what, SEGREMIX_ERR_W, ARGS_OK);
+        }
+        /* thickness h/nz + dt (w[k+1] - w[k]) exactly zero for layer 5 */
+        arena_fill(&a);
+        a.w[5] = 0.0; a.w[6] = -(1.0 / NZ) / 0.5;
+        expect_err(&a, ex, "zero layer thickness", SEGREMIX_ERR_W, ARGS_OK);
+        arena_fill(&a);
+        a.w[5] = 0.5; a.w[6] = -0.5;
+        expect_err(&a, ex, "negative layer thickness", SEGREMIX_ERR_W, ARGS_OK);
+        /* the base and surface layers: thickness h/nz + dt w[1] and h/nz - dt w[nz-1] */
+        arena_fill(&a);
+        a.w[1] = -0.2;
+        expect_err(&a, ex, "negative base layer", SEGREMIX_ERR_W, ARGS_OK);
+        arena_fill(&a);
+        a.w[NZ - 1] = 0.2;
+        expect_err(&a, ex, "negative surface layer", SEGREMIX_ERR_W, ARGS_OK);
+        /* finite w whose differences overflow */
+        arena_fill(&a);
+        a.w[3] = 1e308; a.w[4] = -1e308;
+        expect_err(&a, ex, "w differences overflow", SEGREMIX_ERR_W, ARGS_OK);
+        /* w[0] and w[nz] are ignored: NaN there is accepted and changes nothing */
+        {
+            double ref[NZ];
+            int rc;
+            arena_fill(&a);
+            a.w[0] = 0.0; a.w[NZ] = 0.0;
+            rc = call(ex, ARGS_OK);
+            memcpy(ref, a.phi, sizeof ref);
+            arena_fill(&a);
+            a.w[0] = nan; a.w[NZ] = -inf;
+            rc |= call(ex, ARGS_OK);
+            CHECK(rc == 0 && memcmp(ref, a.phi, sizeof ref) == 0,
+                  "%s: w[0] = NaN, w[nz] = -Inf are ignored (rc %d, same result bit for bit)",
+                  ex ? "step_ex" : "step", rc);
+        }
+    }
+    /* workspace too small (step_ex only) */
+    if (ex) {
+        arena_fill(&a);
+        expect_err(&a, ex, "work_bytes 0", SEGREMIX_ERR_WORK, &p, NZ, 1.0, 0.5, a.phi, a.w, a.work, 0, a.stats);
+        expect_err(&a, ex, "work_bytes ws-1", SEGREMIX_ERR_WORK, &p, NZ, 1.0, 0.5, a.phi, a.w, a.work, a.ws - 1,
+                   a.stats);
+    }
+    /* aliasing */
+    arena_fill(&a);
+    expect_err(&a, ex, "work == phi", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.phi, a.w, (void *)a.phi, a.ws,
+               a.stats);
+    expect_err(&a, ex, "work overlaps the end of phi", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.phi, a.w,
+               (void *)(a.phi + NZ - 1), a.ws, a.stats);
+    expect_err(&a, ex, "work overlaps w", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.phi, a.w,
+               (void *)(a.w + NZ), a.ws, a.stats);
+    expect_err(&a, ex, "w == phi", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.phi, a.phi, a.work, a.ws, a.stats);
+    expect_err(&a, ex, "w overlaps phi's end", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.phi, a.phi + NZ - 1,
+               a.work, a.ws, a.stats);
+    expect_err(&a, ex, "phi inside w", SEGREMIX_ERR_ALIAS, &p, NZ, 1.0, 0.5, a.w + 1, a.w, a.work, a.ws,
+               a.stats);
+    /* the stats struct is optional */
+    if (ex) {
+        arena_fill(&a);
+        expect_ok(&a, ex, "stats NULL", &p, NZ, 1.0, 0.5, a.phi, a.w, a.work, a.ws, NULL);
+    }
+    /* w NULL is valid */
+    arena_fill(&a);
+    expect_ok(&a, ex, "w NULL", &p, NZ, 1.0, 0.5, a.phi, NULL, a.work, a.ws, a.stats);
+    /* an unaligned workspace: either used correctly or refused, never misused (UBSan watches) */
+    {
+        double ref[NZ];
+        unsigned char *buf = (unsigned char *)malloc(a.ws + 16);
+        int rc;
+        arena_fill(&a);
+        call(ex, ARGS_OK);
+        memcpy(ref, a.phi, sizeof ref);
+        arena_fill(&a);
+        rc = call(ex, &p, NZ, 1.0, 0.5, a.phi, a.w, buf + 1, a.ws, NULL);
+        CHECK((rc == 0 && memcmp(ref, a.phi, sizeof ref) == 0) || rc < 0,
+              "%s: a workspace at an odd address: rc %d, result %s", ex ? "step_ex" : "step", rc,
+              rc == 0 ? (memcmp(ref, a.phi, sizeof ref) == 0 ? "same" : "DIFFERENT") : "refused");
+        free(buf);
+    }
+#undef ARGS_OK
+    free(a.base);
+    free(a.snap);
+}
+
+static void bad_steady(void)
+{
+    double phi[NZ], snap[NZ], nan = strtod("nan", NULL), inf = HUGE_VAL, tol = SEGREMIX_PHI_TOL;
+    double badz0[4], badm[6];
+    int i, rc;
+    badz0[0] = nan; badz0[1] = -1.0; badz0[2] = -inf; badz0[3] = -DBL_MIN;
+    badm[0] = nan; badm[1] = inf; badm[2] = -inf; badm[3] = -2.0 * tol; badm[4] = 1.0 + 2.0 * tol; badm[5] = -1.0;
+#define STEADY_BAD(what, want_any, want, call_)                                                               \
+    do {                                                                                                      \
+        stab_profile(STAB_RANDOM, phi, NZ, 9u);                                                               \
+        memcpy(snap, phi, sizeof phi);                                                                        \
+        rc = call_;                                                                                           \
+        CHECK((want_any) ? rc < 0 : rc == (want), "steady_state %s: code %d (%s)", what, rc,                  \
+              segremix_result_string(rc));                                                                    \
+        CHECK(memcmp(snap, phi, sizeof phi) == 0, "steady_state %s: phi untouched bit for bit", what);       \
+    } while (0)
+    STEADY_BAD("nz 0", 0, SEGREMIX_ERR_SIZE, segremix_steady_state(0, 0.1, 0.5, phi));
+    STEADY_BAD("nz -1", 0, SEGREMIX_ERR_SIZE, segremix_steady_state(-1, 0.1, 0.5, phi));
+    STEADY_BAD("nz INT_MIN", 0, SEGREMIX_ERR_SIZE, segremix_steady_state(INT_MIN, 0.1, 0.5, phi));
+    rc = segremix_steady_state(NZ, 0.1, 0.5, NULL);
+    CHECK(rc == SEGREMIX_ERR_NULL, "steady_state phi NULL: code %d", rc);
+    for (i = 0; i < 4; i++) {
+        char what[64];
+        sprintf(what, "z0 = %g", badz0[i]);
+        STEADY_BAD(what, 0, SEGREMIX_ERR_PARAMS, segremix_steady_state(NZ, badz0[i], 0.5, phi));
+    }
+    for (i = 0; i < 6; i++) {
+        char what[64];
+        sprintf(what, "phim = %.17g", badm[i]);
+        STEADY_BAD(what, 1, 0, segremix_steady_state(NZ, 0.1, badm[i], phi));
+    }
+    /* valid edge values */
+    rc = segremix_steady_state(NZ, inf, 0.3, phi);
+    CHECK(rc == 0 && phi[0] == 0.3 && phi[NZ - 1] == 0.3,
+          "steady_state z0 = +inf: uniform phim (rc %d, %.17g %.17g)", rc, phi[0], phi[NZ - 1]);
+    rc = segremix_steady_state(NZ, -0.0, 0.3, phi);
+    CHECK(rc == 0 && stab_in_unit(phi, NZ), "steady_state z0 = -0: accepted as 0 (rc %d)", rc);
+    rc = segremix_steady_state(NZ, 0.1, -0.5 * tol, phi);
+    CHECK(rc == 0 ? stab_in_unit(phi, NZ) : rc < 0, "steady_state phim slightly below 0 within tolerance: rc %d, in [0,1]", rc);
+    rc = segremix_steady_state(NZ, 0.1, 1.0 + 0.5 * tol, phi);
+    CHECK(rc == 0 ? stab_in_unit(phi, NZ) : rc < 0, "steady_state phim slightly above 1 within tolerance: rc %d, in [0,1]", rc);
+    rc = segremix_steady_state(1, 0.0, 0.7, phi);
+    CHECK(rc == 0 && phi[0] == 0.7, "steady_state nz=1: the mean (%.17g)", phi[0]);
+#undef STEADY_BAD
+}
+
+static void misc(void)
+{
+    size_t s1 = segremix_work_size(1), s16 = segremix_work_size(16), smax = segremix_work_size(INT_MAX);
+    segremix_params p = segremix_params_default(0.25, 0.125);
+    int c, k;
+    const char *strs[10];
+    CHECK(segremix_work_size(0) == 0 && segremix_work_size(-1) == 0 && segremix_work_size(INT_MIN) == 0,
+          "work_size of nz < 1 is 0");
+    CHECK(s16 >= s1, "work_size grows with nz (%lu, %lu)", (unsigned long)s1, (unsigned long)s16);
+    CHECK(smax == 0 || smax >= (size_t)INT_MAX, "work_size(INT_MAX) does not wrap (%.0f bytes)", (double)smax);
+    CHECK(p.S == 0.25 && p.D == 0.125 && p.order == 1 && p.max_substeps == 64 && p.courant == 0.9 &&
+              p.relax_after == 8.0,
+          "params_default: S, D as given; order 1, max_substeps 64, courant 0.9, relax_after 8");
+    for (c = 0; c >= -9; c--) {
+        strs[-c] = segremix_result_string(c);
+        CHECK(strs[-c] != NULL && strs[-c][0] != '\0', "result_string(%d) is a sentence", c);
+    }
+    for (c = 0; c < 10; c++)
+        for (k = c + 1; k < 10; k++)
+            if (strs[c] && strs[k]) CHECK(strcmp(strs[c], strs[k]) != 0, "result_string(%d) != result_string(%d)", -c, -k);
+    CHECK(segremix_result_string(12345) != NULL && segremix_result_string(INT_MIN) != NULL &&
+              segremix_result_string(-10) != NULL,
+          "result_string of an unknown code is not NULL");
+}
+
+int main(int argc, char **argv)
+{
+    test_init(argc, argv);
+    bad_step(1);
+    bad_step(0);
+    bad_steady();
+    misc();
+    return test_summary(argv[0]);
+}

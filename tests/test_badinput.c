@@ -190,7 +190,8 @@ static void bad_step(int ex)
                 a.phi[where[k]] = v[j];
                 m0 = stab_sum(a.phi, NZ);
                 sprintf(what, "phi[%d] = %.17g (within tolerance)", where[k], v[j]);
-                expect_ok(&a, ex, what, ARGS_OK);
+                /* w NULL here, so that sum(phi) is the mass */
+                expect_ok(&a, ex, what, &p, NZ, 1.0, 0.5, a.phi, NULL, a.work, a.ws, a.stats);
                 CHECK((double)fabsl(stab_sum(a.phi, NZ) - m0) <= tol + 1e3 * NZ * STAB_EPS,
                       "%s %s: mass changes only by the clip (%.3g)", ex ? "step_ex" : "step", what,
                       (double)fabsl(stab_sum(a.phi, NZ) - m0));

@@ -323,6 +323,7 @@ static void row_sweep_repeated(void)
             long double m0;
             int rc = 0, bad = 0, subs = 0;
             segremix_stats st;
+            memset(&st, 0, sizeof st);
             stab_profile(pr, phi, nz, 99u);
             m0 = stab_sum(phi, nz);
             for (s = 0; s < 2000; s++) {

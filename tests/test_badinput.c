@@ -5,7 +5,9 @@
  * workspace and the stats struct live in one arena that is compared bit for
  * bit (memcmp) with a snapshot taken before the call. Aliasing cases pass
  * pointers into the same arena. */
+#ifndef STAB_EXTERNAL_IMPL /* make fastmath links an implementation built with -ffast-math */
 #define SEGREMIX_IMPLEMENTATION
+#endif
 #include "segremix.h"
 #include "test.h"
 #include "stab_common.h"

@@ -25,7 +25,9 @@
  *  - backward-Euler reference: the cosine-mode solution computed in long double;
  *    the step's solve is a diagonally dominant (M-matrix) tridiagonal solve,
  *    backward stable componentwise; we allow 64*nz*eps*(n+1). */
+#ifndef STAB_EXTERNAL_IMPL /* make fastmath links an implementation built with -ffast-math */
 #define SEGREMIX_IMPLEMENTATION
+#endif
 #include "segremix.h"
 #include "test.h"
 #include "stab_common.h"

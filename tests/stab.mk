@@ -1,0 +1,115 @@
+# tests/stab.mk - the tools that must find nothing (issue 4). Targets:
+#   make asan       every tests/test_*.c and tests/check_*.c with -fsanitize=address,undefined
+#                   -fno-sanitize-recover=all (clang), run through tests/run.sh
+#   make valgrind   the gcc-c99 test binaries and the checks under valgrind --error-exitcode=1
+#   make matrix     compile matrix: gcc/clang x C99/C11/C++11/C++17 x -O0/-O3 -march=native x
+#                   each configuration macro on and off (and all off together), strict warnings,
+#                   two units linked, the header included twice; each configuration is run
+#   make fuzz       libFuzzer harness tests/fuzz/fuzz_step.c for FUZZ_SECONDS (default 60)
+#   make fastmath   the bad-input test against an implementation built with -ffast-math
+#   make stability-table   prints the table of docs/stability.md (build/check/check_stability -t)
+# Also adds the -ffast-math bad-input run to TEST_BINS (see FASTMATH below).
+
+STAB_SAN    := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+STAB_STRICT := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror
+FUZZ_SECONDS ?= 60
+# checks that accept a step count run shorter under the slow tools
+STAB_SLOW_ENV := SEGREMIX_LONGRUN_STEPS=100000
+
+.PHONY: asan valgrind matrix fuzz fastmath stability-table
+
+# ---- AddressSanitizer + UndefinedBehaviorSanitizer ----
+ASAN_BINS := $(patsubst tests/%.c,$(BUILD)/asan/%,$(MATRIX_SRC) $(CHECK_SRC))
+$(BUILD)/asan/%: tests/%.c $(HDR) tests/test.h $(wildcard tests/stab_common.h)
+	@mkdir -p $(@D)
+	clang -std=c99 -O1 -g $(STAB_SAN) $(WARN) -I. $< -o $@ $(LDLIBS)
+asan: $(ASAN_BINS)
+	@$(STAB_SLOW_ENV) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 bash tests/run.sh $(ASAN_BINS)
+
+# ---- valgrind: wrappers so that tests/run.sh reports as usual ----
+VALGRIND_SRC_BINS := $(patsubst tests/%.c,$(BUILD)/gcc-c99/%,$(MATRIX_SRC)) \
+                     $(patsubst tests/%.c,$(BUILD)/check/%,$(CHECK_SRC))
+VALGRIND_BINS := $(patsubst $(BUILD)/%,$(BUILD)/valgrind/%,$(VALGRIND_SRC_BINS))
+$(BUILD)/valgrind/%: $(BUILD)/%
+	@mkdir -p $(@D)
+	@printf '#!/bin/sh\nexec valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite %s "$$@"\n' \
+	  "$(CURDIR)/$<" > $@ && chmod +x $@
+valgrind: $(VALGRIND_BINS)
+	@$(STAB_SLOW_ENV) bash tests/run.sh $(VALGRIND_BINS)
+
+# ---- compile matrix ----
+MX_CCS  := gcc clang
+MX_STDS := c99 c11 cxx11 cxx17
+MX_OPTS := O0 O3
+MX_MACS := none NO_EXACT NO_ORDER2 NO_COLUMNS NO_HOST STATIC all
+MX_CC_gcc_c99     := gcc -std=c99 -Wstrict-prototypes
+MX_CC_gcc_c11     := gcc -std=c11 -Wstrict-prototypes
+MX_CC_gcc_cxx11   := g++ -std=c++11 -x c++
+MX_CC_gcc_cxx17   := g++ -std=c++17 -x c++
+MX_CC_clang_c99   := clang -std=c99 -Wstrict-prototypes
+MX_CC_clang_c11   := clang -std=c11 -Wstrict-prototypes
+MX_CC_clang_cxx11 := clang++ -std=c++11 -x c++
+MX_CC_clang_cxx17 := clang++ -std=c++17 -x c++
+MX_OPT_O0 := -O0
+MX_OPT_O3 := -O3 -march=native
+MX_MAC_none       :=
+MX_MAC_NO_EXACT   := -DSEGREMIX_NO_EXACT
+MX_MAC_NO_ORDER2  := -DSEGREMIX_NO_ORDER2
+MX_MAC_NO_COLUMNS := -DSEGREMIX_NO_COLUMNS
+MX_MAC_NO_HOST    := -DSEGREMIX_NO_HOST
+MX_MAC_STATIC     := -DSEGREMIX_STATIC
+MX_MAC_all        := -DSEGREMIX_NO_EXACT -DSEGREMIX_NO_ORDER2 -DSEGREMIX_NO_COLUMNS -DSEGREMIX_NO_HOST -DSEGREMIX_STATIC
+MX_SRC := tests/matrix/unit_a.c tests/matrix/unit_b.c tests/matrix/twice.c
+
+# $(1)=cc $(2)=std $(3)=opt $(4)=macros: build both programs and run them; the stamp
+# file records success.
+define mx_rule
+$(BUILD)/matrix/$(1)-$(2)-$(3)-$(4).ok: $(HDR) $(MX_SRC)
+	@mkdir -p $(BUILD)/matrix/$(1)-$(2)-$(3)-$(4)
+	@d=$(BUILD)/matrix/$(1)-$(2)-$(3)-$(4); cc="$(MX_CC_$(1)_$(2)) $(MX_OPT_$(3)) $(MX_MAC_$(4)) $(STAB_STRICT) -I."; \
+	 $$$$cc -c tests/matrix/unit_a.c -o $$$$d/a.o && $$$$cc -c tests/matrix/unit_b.c -o $$$$d/b.o && \
+	 $$$$cc -c tests/matrix/twice.c -o $$$$d/t.o && \
+	 $(firstword $(MX_CC_$(1)_$(2))) $$$$d/a.o $$$$d/b.o -o $$$$d/two_units $(LDLIBS) && \
+	 $(firstword $(MX_CC_$(1)_$(2))) $$$$d/t.o -o $$$$d/twice $(LDLIBS) && \
+	 $$$$d/two_units && $$$$d/twice && touch $$@ || { echo "matrix FAIL: $(1) $(2) $(3) $(4)"; exit 1; }
+MX_STAMPS += $(BUILD)/matrix/$(1)-$(2)-$(3)-$(4).ok
+endef
+MX_STAMPS :=
+$(foreach c,$(MX_CCS),$(foreach s,$(MX_STDS),$(foreach o,$(MX_OPTS),$(foreach m,$(MX_MACS),\
+  $(eval $(call mx_rule,$(c),$(s),$(o),$(m)))))))
+matrix:
+	@rm -f $(MX_STAMPS)
+	@$(MAKE) --no-print-directory -k $(MX_STAMPS) > $(BUILD)/matrix.log 2>&1; rc=$$?; \
+	 grep -E 'error|warning|FAIL' $(BUILD)/matrix.log | head -40; \
+	 n=$$(ls $(BUILD)/matrix/*.ok 2>/dev/null | wc -l); t=$(words $(MX_STAMPS)); \
+	 echo "matrix: $$n passed, $$((t-n)) failed"; [ $$n -eq $$t ]
+
+# ---- libFuzzer ----
+$(BUILD)/fuzz/fuzz_step: tests/fuzz/fuzz_step.c $(HDR) tests/stab_common.h
+	@mkdir -p $(@D)
+	clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(WARN) -I. $< -o $@ $(LDLIBS)
+fuzz: $(BUILD)/fuzz/fuzz_step
+	@mkdir -p $(BUILD)/fuzz/corpus
+	@cp -n tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/ 2>/dev/null || true
+	@$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
+	  $(BUILD)/fuzz/corpus > $(BUILD)/fuzz/log 2>&1; rc=$$?; \
+	  grep -E 'stat::number_of_executed_units|stat::average_exec_per_sec|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log | head -20; \
+	  if [ $$rc -eq 0 ]; then echo "fuzz_step: 1 passed, 0 failed"; else tail -30 $(BUILD)/fuzz/log; echo "fuzz_step: 0 passed, 1 failed"; fi; \
+	  exit $$rc
+
+# ---- -ffast-math: the library compiled with it, the test compiled normally ----
+$(BUILD)/fastmath/impl.o: tests/stab_fastmath_impl.c $(HDR)
+	@mkdir -p $(@D)
+	gcc -std=c99 -O2 -ffast-math $(WARN) -I. -c $< -o $@
+$(BUILD)/fastmath/test_badinput: tests/test_badinput.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
+	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
+$(BUILD)/fastmath/test_extreme: tests/test_extreme.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
+	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
+fastmath: $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_extreme
+	@bash tests/run.sh $^
+TEST_BINS += $(BUILD)/fastmath/test_badinput
+
+# ---- the table of docs/stability.md ----
+stability-table: $(BUILD)/check/check_stability
+	@$(BUILD)/check/check_stability -t

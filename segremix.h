@@ -47,6 +47,9 @@
      SEGREMIX_NO_EXACT        leave out the paper's exact solutions
      SEGREMIX_NO_HOST         leave out the host helpers (profiles, face fluxes)
      SEGREMIX_NO_COLUMNS      leave out the many-column step
+     SEGREMIX_ALLOW_FAST_MATH build the implementation under -ffast-math anyway (it stops
+                              with #error otherwise): the input checks still hold, the mass
+                              is then kept only to about nz eps per call
      SEGREMIX_EXP, SEGREMIX_LOG, SEGREMIX_LOG1P, SEGREMIX_EXPM1, SEGREMIX_SQRT,
      SEGREMIX_FABS, SEGREMIX_CEIL, SEGREMIX_COS
                               replacements for the libm functions used
@@ -238,6 +241,17 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 #include <string.h>
 #include <stdint.h>
+#include <float.h>
+
+/* -ffast-math (or -ffinite-math-only / -fassociative-math) would let the compiler delete
+   NaN tests and reassociate the compensated sums that keep the mass to round-off. The
+   input checks use bit patterns and survive, but the mass guarantee does not: refuse,
+   unless the user accepts that with SEGREMIX_ALLOW_FAST_MATH. Only the translation unit
+   holding the implementation matters; the declarations are fine anywhere. */
+#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) && \
+    !defined(SEGREMIX_ALLOW_FAST_MATH)
+#error "segremix: compile the SEGREMIX_IMPLEMENTATION unit without -ffast-math (mass conservation relies on IEEE rounding); define SEGREMIX_ALLOW_FAST_MATH to build anyway"
+#endif
 
 #ifndef SEGREMIX_ASSERT
 #include <assert.h>
@@ -283,6 +297,14 @@ static int segremix__finite(double x)
     uint64_t u;
     memcpy(&u, &x, sizeof u);
     return ((u >> 52) & 0x7ffu) != 0x7ffu;
+}
+
+/* NaN test on the bit pattern, for the same reason (+Inf is a valid relax_after). */
+static int segremix__isnan(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7ffu) == 0x7ffu && (u << 12) != 0;
 }
 
 static double segremix__min(double a, double b) { return a < b ? a : b; }
@@ -406,7 +428,7 @@ SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *p
 {
     if (!phi) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
-    if (z0 != z0 || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
+    if (segremix__isnan(z0) || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(phim) || phim < -SEGREMIX_PHI_TOL || phim > 1.0 + SEGREMIX_PHI_TOL)
         return SEGREMIX_ERR_PHI;
     segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, phim)), phi);
@@ -430,14 +452,21 @@ static double segremix__godunov(double a, double b)
 static void segremix__seg1(int nz, double c, double *phi)
 {
     int k;
-    double a = phi[0], fb = 0.0;
+    double a = phi[0], fb = 0.0, carry = 0.0;
     for (k = 1; k < nz; k++) {
         double b = phi[k], f = segremix__godunov(a, b);
-        phi[k - 1] = a - c * (f - fb);
+        double u = carry - c * (f - fb), s = a + u, bv = s - a;
+        /* the part of the update that the rounding of a + u dropped (TwoSum), handed to
+           the next layer: near phi = 1 the updates are below half an ulp of phi, and
+           dropping them loses mass steadily (one ulp per step in a pure layer). */
+        carry = (a - (s - bv)) + (u - bv);
+        /* no subnormals: a tail that has decayed below DBL_MIN is 0 (mass < 1e-307) */
+        phi[k - 1] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
         fb = f;
         a = b;
     }
-    phi[nz - 1] = a + c * fb;
+    a = a + (c * fb + carry);
+    phi[nz - 1] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
 }
 
 /* Pivots of the flux-form backward-Euler system for diffusion number r = D tau/dz^2:
@@ -545,7 +574,8 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     if (!segremix__finite(p->S) || p->S < 0.0 || !segremix__finite(p->D) || p->D < 0.0)
         return SEGREMIX_ERR_PARAMS;
     if (p->order != 1) return SEGREMIX_ERR_PARAMS;
-    if (p->max_substeps < 1 || !(p->courant > 0.0 && p->courant <= 1.0) ||
+    if (p->max_substeps < 1 || !segremix__finite(p->courant) ||
+        !(p->courant > 0.0 && p->courant <= 1.0) || segremix__isnan(p->relax_after) ||
         !(p->relax_after > 0.0))
         return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(h) || h < 0.0) return SEGREMIX_ERR_DEPTH;
@@ -618,7 +648,7 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {
         st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
         st->relax = 0.0;
-        segremix__equilibrium(nz, p->D / (p->S * h), phi, tmp);
+        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, tmp);
         segremix__bound(nz, phi);
         return;
     }
@@ -627,17 +657,22 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
         double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
         double tau, rest = 0.0;
         if (need < 1.0) need = 1.0;
+        double c, r;
         if (need <= (double)p->max_substeps) {
             nsub = (int)need;
             tau = dt / (double)nsub;
+            c = p->S * tau / dz;
+            r = p->D * tau / (dz * dz);
         } else {
             nsub = p->max_substeps;
             tau = cour * dz / p->S;
             rest = dt - (double)nsub * tau;
+            /* c and r from the ratios, not via tau/dz: dz = h/nz may underflow to 0 */
+            c = cour;
+            r = p->D > 0.0 ? (p->D / p->S) * (cour / dz) : 0.0;
         }
         st->substeps = p->S > 0.0 ? nsub : 0;
         {
-            double c = p->S * tau / dz, r = p->D * tau / (dz * dz);
             int n;
             if (r > 0.0) segremix__be_pivots(nz, r, inv);
             for (n = 0; n < nsub; n++) {
@@ -646,11 +681,12 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
             }
         }
         if (rest > 0.0) {
-            double theta = SEGREMIX_EXP(-(SEGREMIX__PI * p->S / h +
-                                          SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h)) * rest);
+            double rate = SEGREMIX__PI * p->S / h, theta;
+            if (p->D > 0.0) rate += SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h); /* h*h may be 0 */
+            theta = SEGREMIX_EXP(-rate * rest);
             double *eq = ws + 3 * (nz + 1);
             memcpy(eq, phi, (size_t)nz * sizeof(double));
-            segremix__equilibrium(nz, p->D / (p->S * h), eq, tmp);
+            segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, eq, tmp);
             for (k = 0; k < nz; k++) phi[k] = eq[k] + theta * (phi[k] - eq[k]);
             st->regime = SEGREMIX_REGIME_RELAXED;
             st->relax = theta;

@@ -101,14 +101,26 @@ fuzz: $(BUILD)/fuzz/fuzz_step
 # ---- -ffast-math: the library compiled with it, the test compiled normally ----
 $(BUILD)/fastmath/impl.o: tests/stab_fastmath_impl.c $(HDR)
 	@mkdir -p $(@D)
-	gcc -std=c99 -O2 -ffast-math $(WARN) -I. -c $< -o $@
+	gcc -std=c99 -O2 -ffast-math -DSEGREMIX_ALLOW_FAST_MATH $(WARN) -I. -c $< -o $@
+# without SEGREMIX_ALLOW_FAST_MATH the implementation must refuse to compile, with both
+# compilers and with -ffinite-math-only alone; the result is written as a test program
+$(BUILD)/fastmath/test_fastmath_refused: tests/stab_fastmath_impl.c $(HDR)
+	@mkdir -p $(@D)
+	@p=0; f=0; for cc in "gcc -ffast-math" "clang -ffast-math" "gcc -ffinite-math-only" "clang -ffinite-math-only"; do \
+	  if $$cc -std=c99 -I. -c $< -o $(@D)/refused.o 2>$(@D)/refused.log; then f=$$((f+1)); echo "echo 'FAIL $$cc: compiled'" >> $@.tmp; \
+	  elif grep -q 'SEGREMIX_ALLOW_FAST_MATH' $(@D)/refused.log; then p=$$((p+1)); else f=$$((f+1)); echo "echo 'FAIL $$cc: other error'" >> $@.tmp; fi; done; \
+	  { echo '#!/bin/sh'; cat $@.tmp 2>/dev/null; echo "echo 'test_fastmath_refused: '$$p' passed, '$$f' failed'"; echo "[ $$f -eq 0 ]"; } > $@; rm -f $@.tmp; chmod +x $@
 $(BUILD)/fastmath/test_badinput: tests/test_badinput.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
 	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
 $(BUILD)/fastmath/test_extreme: tests/test_extreme.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
 	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
-fastmath: $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_extreme
-	@bash tests/run.sh $^
-TEST_BINS += $(BUILD)/fastmath/test_badinput
+# test_extreme under -ffast-math is shown, not required: it documents what the #error
+# protects against (compensated sums reassociated away: mass ~1e3 nz eps per call).
+fastmath: $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_extreme $(BUILD)/fastmath/test_fastmath_refused
+	@echo "informational, implementation built with -ffast-math -DSEGREMIX_ALLOW_FAST_MATH:"; \
+	  $(BUILD)/fastmath/test_extreme | grep -v '^  ok' | sed 's/^/    /' | tail -6 || true
+	@bash tests/run.sh $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_fastmath_refused
+TEST_BINS += $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_fastmath_refused
 
 # ---- the table of docs/stability.md ----
 stability-table: $(BUILD)/check/check_stability

@@ -228,9 +228,14 @@ static void row_pure_segregation(void)
               "D=0 homogeneous phim=%g, t=3/S: sharp steady state reached (%.3g)", phim,
               stab_max_diff(phi, ref, nz));
         for (k = 0; k < nz; k++) ref[k] = (double)k < phim * nz - 1.0 ? 1.0 : ((double)k > phim * nz ? 0.0 : -1.0);
+        /* The layers that are pure in the sharp state: within a few ulps of 0 or 1. Not bit
+         * for bit: a layer at 1 - delta gains c delta per sub-step, which rounds away once it
+         * is below half an ulp, so the approach to 1 stalls 1-2 ulps short (measured: 1 ulp,
+         * 2.2e-16); the mass that holds is kept by the compensated update. */
         for (k = 0; k < nz; k++)
-            if (ref[k] >= 0.0 && phi[k] != ref[k]) break;
-        CHECK(k == nz, "D=0: the pure layers of the sharp steady state are pure bit for bit (first impure %d)", k);
+            if (ref[k] >= 0.0 && fabs(phi[k] - ref[k]) > 4.0 * STAB_EPS) break;
+        CHECK(k == nz, "D=0: the layers of the sharp steady state are pure to 4 eps (first impure %d: %.3g)", k,
+              k < nz ? phi[k] - ref[k] : 0.0);
         free(work);
     }
     free(phi);
@@ -578,6 +583,41 @@ static void row_host_w(void)
     free(ref);
 }
 
+
+/* ---- row: extreme but valid finite arguments (found by the fuzzer: a subnormal depth
+ * made dz = h/nz underflow to 0 and the sub-step Courant number 0/0 = NaN) ---- */
+static void row_extreme_finite(void)
+{
+    static const double hs[] = {4.9406564584124654e-324, 1e-320, 2.2250738585072014e-308, 1e-300, 1e300};
+    static const double vals[] = {0.0, 1e-319, 1e-300, 1e-12, 1.0, 1e12, 1e300};
+    int nz = 50, a, i, j, pr;
+    double *phi = stab_alloc(50), *out = stab_alloc(50);
+    for (a = 0; a < 5; a++)
+        for (i = 0; i < 7; i++)
+            for (j = 0; j < 7; j++) {
+                segremix_params p = segremix_params_default(vals[i], vals[j]);
+                for (pr = STAB_UNIFORM; pr <= STAB_RANDOM; pr += 3) {
+                    char row[96];
+                    double dt = a == 4 ? 1e300 : 1e-12;
+                    sprintf(row, "h=%g S=%g D=%g dt=%g %s", hs[a], vals[i], vals[j], dt, stab_profile_name(pr));
+                    stab_profile(pr, phi, nz, 3u);
+                    call_checked(row, &p, nz, hs[a], dt, phi, NULL, out);
+                }
+            }
+    {
+        /* a tiny Courant number: the sub-step count overflows any int, capped */
+        segremix_params p = segremix_params_default(1.0, 1e-3);
+        segremix_stats st;
+        p.courant = 1e-300;
+        stab_profile(STAB_RANDOM, phi, nz, 3u);
+        st = call_checked("courant=1e-300", &p, nz, 1.0, 0.01, phi, NULL, out);
+        CHECK(st.regime == 1 && st.substeps == p.max_substeps, "courant=1e-300: capped (regime %d, %d sub-steps)",
+              st.regime, st.substeps);
+    }
+    free(phi);
+    free(out);
+}
+
 int main(int argc, char **argv)
 {
     test_init(argc, argv);
@@ -591,6 +631,7 @@ int main(int argc, char **argv)
     row_steady_state();
     row_small_and_large_nz();
     row_host_w();
+    row_extreme_finite();
     printf("  worst mass change %.2f nz eps, worst symmetry %.2f eps, worst rise %.3g\n", worst_mass, worst_sym,
            worst_rise);
     return test_summary(argv[0]);

@@ -121,7 +121,7 @@ enum {
     SEGREMIX_ERR_PARAMS = -5, /* S, D negative or not finite; bad order, max_substeps, courant, relax_after */
     SEGREMIX_ERR_PHI = -6,    /* phi NaN, Inf, or outside [0,1] by more than SEGREMIX_PHI_TOL */
     SEGREMIX_ERR_W = -7,      /* w not finite, or an intermediate layer thickness <= 0 */
-    SEGREMIX_ERR_WORK = -8,   /* workspace smaller than segremix_work_size(nz) */
+    SEGREMIX_ERR_WORK = -8,   /* workspace smaller than segremix_work_size(nz), or not aligned for double */
     SEGREMIX_ERR_ALIAS = -9   /* phi, w and work overlap */
 };
 
@@ -166,8 +166,9 @@ typedef struct segremix_stats {
 SEGREMIX_DEF segremix_params segremix_params_default(double S, double D);
 
 /* segremix_work_size: bytes of workspace one call of segremix_step needs for nz layers,
-   or 0 when nz < 1 (or so large that the size would overflow). Any alignment that
-   malloc gives is enough. */
+   or 0 when nz < 1 (or so large that the size would overflow). The workspace must be
+   aligned for double (malloc's alignment is enough); an unaligned one gives
+   SEGREMIX_ERR_WORK. */
 SEGREMIX_DEF size_t segremix_work_size(int nz);
 
 /* segremix_step: advance one column by one host time step dt.
@@ -345,7 +346,7 @@ SEGREMIX_DEF const char *segremix_result_string(int code)
     case SEGREMIX_ERR_PARAMS: return "a parameter (S, D, order, max_substeps, courant, relax_after) is out of range";
     case SEGREMIX_ERR_PHI: return "phi holds NaN or Inf, or lies outside [0,1] by more than SEGREMIX_PHI_TOL";
     case SEGREMIX_ERR_W: return "w holds NaN or Inf, or makes an intermediate layer thickness <= 0";
-    case SEGREMIX_ERR_WORK: return "the workspace is smaller than segremix_work_size(nz)";
+    case SEGREMIX_ERR_WORK: return "the workspace is smaller than segremix_work_size(nz) or not aligned for double";
     case SEGREMIX_ERR_ALIAS: return "phi, w and work must not overlap";
     default: return "unknown result code";
     }
@@ -584,6 +585,8 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     nw = ((size_t)nz + 1) * sizeof(double);
     nwork = segremix_work_size(nz);
     if (nwork == 0) return SEGREMIX_ERR_SIZE;
+    /* the workspace is used as doubles: an unaligned one is refused, not misused */
+    if ((uintptr_t)work % sizeof(double) != 0) return SEGREMIX_ERR_WORK;
     if (segremix__overlap(phi, nphi, work, nwork) || segremix__overlap(w, nw, work, nwork) ||
         segremix__overlap(phi, nphi, w, nw))
         return SEGREMIX_ERR_ALIAS;

@@ -13,7 +13,7 @@
  *    is left in phi after any of the sampled steps, and print (not assert)
  *    the time per step early and late in the run; late/early must stay below
  *    a generous factor of 4.
- * Run: build/check/check_longrun [-v] [steps]   (default 10^6) */
+ * Run: build/check/check_longrun [-v] [steps]   (default 10^6; or SEGREMIX_LONGRUN_STEPS) */
 #define _POSIX_C_SOURCE 199309L
 #define SEGREMIX_IMPLEMENTATION
 #include "segremix.h"
@@ -49,8 +49,10 @@ int main(int argc, char **argv)
     double *phi = stab_alloc(32);
     void *work = malloc(segremix_work_size(32));
     test_init(argc, argv);
+    if (getenv("SEGREMIX_LONGRUN_STEPS")) nsteps = atol(getenv("SEGREMIX_LONGRUN_STEPS")); /* make asan/valgrind */
     for (k = 1; k < argc; k++)
         if (argv[k][0] != '-') nsteps = atol(argv[k]);
+    if (nsteps < 100) nsteps = 100;
     for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {
         const lcase *L = &cases[c];
         segremix_params p = segremix_params_default(L->S, L->D);

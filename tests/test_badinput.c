@@ -274,19 +274,19 @@ static void bad_step(int ex)
     /* w NULL is valid */
     arena_fill(&a);
     expect_ok(&a, ex, "w NULL", &p, NZ, 1.0, 0.5, a.phi, NULL, a.work, a.ws, a.stats);
-    /* an unaligned workspace: either used correctly or refused, never misused (UBSan watches) */
+    /* an unaligned workspace */
     {
         double ref[NZ];
         unsigned char *buf = (unsigned char *)malloc(a.ws + 16);
         int rc;
         arena_fill(&a);
-        call(ex, ARGS_OK);
         memcpy(ref, a.phi, sizeof ref);
-        arena_fill(&a);
+        memset(buf, 0x3C, a.ws + 16);
         rc = call(ex, &p, NZ, 1.0, 0.5, a.phi, a.w, buf + 1, a.ws, NULL);
-        CHECK((rc == 0 && memcmp(ref, a.phi, sizeof ref) == 0) || rc < 0,
-              "%s: a workspace at an odd address: rc %d, result %s", ex ? "step_ex" : "step", rc,
-              rc == 0 ? (memcmp(ref, a.phi, sizeof ref) == 0 ? "same" : "DIFFERENT") : "refused");
+        /* found by UBSan: the step stored doubles at the odd address (undefined behaviour) */
+        CHECK(rc == SEGREMIX_ERR_WORK && memcmp(ref, a.phi, sizeof ref) == 0 && buf[1] == 0x3C && buf[a.ws] == 0x3C,
+              "%s: a workspace at an odd address is refused with SEGREMIX_ERR_WORK, nothing written (rc %d)",
+              ex ? "step_ex" : "step", rc);
         free(buf);
     }
 #undef ARGS_OK

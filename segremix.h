@@ -97,7 +97,12 @@
 
 #ifndef SEGREMIX_DEF
 #ifdef SEGREMIX_STATIC
+#if defined(__GNUC__) || defined(__clang__)
+/* a private copy need not use every function: no -Wunused-function for the rest */
+#define SEGREMIX_DEF static __attribute__((unused))
+#else
 #define SEGREMIX_DEF static
+#endif
 #else
 #define SEGREMIX_DEF extern
 #endif

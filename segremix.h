@@ -70,10 +70,11 @@
         exact cell averages of the steady state (3.4) with its own mean: every initial
         state has then relaxed to within e^{-8 pi} (diffusive decay) or has finished
         segregating (D = 0 needs at most 2h/S). If more than params.max_substeps sub-steps
-        (default 64) would be needed, max_substeps are done and the rest of the step is an
-        exponential relaxation towards that steady state, phi <- phi_s + theta (phi - phi_s)
-        with theta = exp(-(pi S/h + pi^2 D/h^2) t_rest). The work of one call is therefore
-        capped at max_substeps flux passes and tridiagonal solves plus O(nz).
+        (default 64) would be needed below that, the column is remapped exactly onto
+        nz/m layers, m = ceil(n/max_substeps), stepped there by the same scheme with at
+        most max_substeps sub-steps, and remapped back: bounded, conservative, no new
+        extrema, only coarser for that call. The work of one call is therefore capped at
+        max_substeps flux passes and tridiagonal solves plus O(nz).
      Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
@@ -134,7 +135,7 @@ enum {
 /* How a call advanced the column (segremix_stats.regime). */
 enum {
     SEGREMIX_REGIME_EXPLICIT = 0,    /* all sub-steps done (or nothing to do) */
-    SEGREMIX_REGIME_RELAXED = 1,     /* max_substeps done, then relaxed towards the steady state */
+    SEGREMIX_REGIME_COARSE = 1,      /* too stiff for max_substeps: stepped on a coarser grid */
     SEGREMIX_REGIME_EQUILIBRIUM = 2  /* set to the steady state (3.4) with the column's own mean */
 };
 
@@ -168,7 +169,7 @@ typedef struct segremix_params {
 typedef struct segremix_stats {
     int substeps;   /* segregation sub-steps performed */
     int regime;     /* SEGREMIX_REGIME_* */
-    double relax;   /* theta of the relaxation (1 when none, 0 at equilibrium) */
+    int coarsen;    /* the grid was coarsened by this factor (1: not at all; nz: equilibrium) */
 } segremix_stats;
 
 /* segremix_params_default: the parameters above with segregation velocity S and
@@ -333,12 +334,14 @@ SEGREMIX_DEF segremix_params segremix_params_default(double S, double D)
     return p;
 }
 
-/* Workspace: arrays of nz+1 doubles (pivots, face fluxes, scratch; order 2 needs more). */
+/* Workspace: arrays of nz+1 doubles: three for the call (values, two face lists) and
+   SEGREMIX__NINNER for the sub-steps (pivots and fluxes; order 2 needs its stages). */
 #ifdef SEGREMIX_NO_ORDER2
-#define SEGREMIX__NARR 4
+#define SEGREMIX__NINNER 2
 #else
-#define SEGREMIX__NARR 8
+#define SEGREMIX__NINNER 8
 #endif
+#define SEGREMIX__NARR (3 + SEGREMIX__NINNER)
 
 SEGREMIX_DEF size_t segremix_work_size(int nz)
 {
@@ -538,37 +541,37 @@ static void segremix__bound(int nz, double *phi)
     }
 }
 
-/* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
-   nz dz at the impermeable ends. */
-static double segremix__iface(int nz, double dz, double dt, const double *w, int j)
-{
-    return j <= 0 ? 0.0 : j >= nz ? (double)nz * dz : (double)j * dz + dt * w[j];
-}
-
-/* Conservative remap from the intermediate layers onto the uniform layers, exact for
-   piecewise-constant data: new phi_k = phi*_k + (1/dz) sum over the other intermediate
-   layers i that overlap layer k of overlap * (phi*_i - phi*_k). Written as deviations so
-   that a uniform column stays uniform bit for bit. The two partitions of [0, h] overlap
-   in at most 2 nz - 1 pairs, so this is O(nz) for any w. */
-static void segremix__remap(int nz, double dz, double dt, const double *w, double *phi,
-                            double *out)
+/* Conservative remap of piecewise-constant data from na layers with faces fa[0..na]
+   and values va onto nb uniform layers of thickness db (faces k db, fa[na] = nb db).
+   Exact layer averages, written as deviations from the value of largest overlap (a
+   choice that mirrors under z -> h - z, so the symmetry holds to round-off), so that
+   uniform data come out uniform bit for bit. The partitions overlap in at most
+   na + nb - 1 pieces: O(na + nb). */
+static void segremix__remap(int na, const double *fa, const double *va, int nb, double db,
+                            double *vb)
 {
     int k, i = 0;
-    for (k = 0; k < nz; k++) {
-        double lo = (double)k * dz, hi = (double)(k + 1) * dz, acc = 0.0;
-        int j;
-        while (i < nz - 1 && segremix__iface(nz, dz, dt, w, i + 1) <= lo) i++;
-        for (j = i; j < nz; j++) {
-            double zb = segremix__iface(nz, dz, dt, w, j), zt, ov;
-            if (zb >= hi) break;
-            if (j == k) continue;
-            zt = segremix__iface(nz, dz, dt, w, j + 1);
-            ov = segremix__min(zt, hi) - segremix__max(zb, lo);
-            if (ov > 0.0) acc += ov * (phi[j] - phi[k]);
+    for (k = 0; k < nb; k++) {
+        double lo = (double)k * db, hi = (double)(k + 1) * db, best = -1.0, ref, acc = 0.0;
+        int j, jm = i;
+        while (i < na - 1 && fa[i + 1] <= lo) i++;
+        for (j = i; j < na && fa[j] < hi; j++) {
+            double ov = segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo);
+            if (ov > best) { best = ov; jm = j; }
         }
-        out[k] = phi[k] + acc / dz;
+        ref = va[jm];
+        for (j = i; j < na && fa[j] < hi; j++)
+            if (j != jm) acc += (segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo)) * (va[j] - ref);
+        vb[k] = ref + acc / db;
     }
-    memcpy(phi, out, (size_t)nz * sizeof(double));
+}
+
+/* Faces k (h/n) of n uniform layers of [0, h]. */
+static void segremix__faces(int n, double h, double *f)
+{
+    int k;
+    double d = h / (double)n;
+    for (k = 0; k <= n; k++) f[k] = (double)k * d;
 }
 
 static int segremix__overlap(const void *a, size_t na, const void *b, size_t nb)
@@ -657,68 +660,91 @@ static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
 static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws);
 #endif
 
+/* nsub sub-steps of the chosen order on n uniform layers; c = S tau/dz, r = D tau/dz^2.
+   ws: SEGREMIX__NINNER arrays of n+1 doubles. */
+static void segremix__substeps(int order, int n, double c, double r, int nsub, double *phi,
+                               double *ws)
+{
+    int s;
+#ifndef SEGREMIX_NO_ORDER2
+    if (order == 2) {
+        segremix__order2(n, c, r, nsub, phi, ws);
+        return;
+    }
+#else
+    (void)order;
+#endif
+    if (r > 0.0) segremix__be_pivots(n, r, ws);
+    for (s = 0; s < nsub; s++) {
+        if (c > 0.0) segremix__seg1(n, c, phi);
+        if (r > 0.0) segremix__be_solve(n, ws, phi, ws + (n + 1));
+    }
+}
+
 static void segremix__advance(const segremix_params *p, int nz, double h, double dt,
                               double *phi, const double *w, double *ws, segremix_stats *st)
 {
-    int k, nsub = 0;
+    int k, nsub;
     double dz = h / (double)nz;
-    double *inv = ws, *q = ws + (nz + 1), *tmp = ws + 2 * (nz + 1);
+    double cour = p->order == 2 ? 0.5 * p->courant : p->courant, need, m;
+    /* outer arrays: values and two face lists; the sub-steps get the rest */
+    double *vals = ws, *fa = ws + (nz + 1), *fb = ws + 2 * (nz + 1), *inner = ws + 3 * (nz + 1);
     st->substeps = 0;
     st->regime = SEGREMIX_REGIME_EXPLICIT;
-    st->relax = 1.0;
+    st->coarsen = 1;
     for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
     if (h == 0.0 || dt == 0.0 || nz == 1) return;
-    if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
-    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
-    if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {
-        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
-        st->relax = 0.0;
-        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, tmp);
-        segremix__bound(nz, phi);
+    if (!(dz > 0.0)) {
+        /* h/nz underflows (h below nz times the smallest double): the layers have no
+           thickness to tell apart, so the column is mixed to its mean */
+        double mean = segremix__min(1.0, segremix__max(0.0, segremix__sum(nz, phi) / (double)nz));
+        for (k = 0; k < nz; k++) phi[k] = mean;
         return;
     }
-    {
-        double cour = p->order == 2 ? 0.5 * p->courant : p->courant;
-        double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
-        double tau, rest = 0.0, c, r;
-        if (need < 1.0) need = 1.0;
-        if (need <= (double)p->max_substeps) {
-            nsub = (int)need;
-            tau = dt / (double)nsub;
-            c = p->S * tau / dz;
-            r = p->D * tau / (dz * dz);
-        } else {
-            nsub = p->max_substeps;
-            tau = cour * dz / p->S;
-            rest = dt - (double)nsub * tau;
-            /* c and r from the ratios, not via tau/dz: dz = h/nz may underflow to 0 */
-            c = cour;
-            r = p->D > 0.0 ? (p->D / p->S) * (cour / dz) : 0.0;
-        }
+    if (w) {
+        for (k = 0; k < nz; k++) fa[k] = (double)k * dz + (k ? dt * w[k] : 0.0);
+        fa[nz] = (double)nz * dz;
+        segremix__remap(nz, fa, phi, nz, dz, vals);
+        memcpy(phi, vals, (size_t)nz * sizeof(double));
+    }
+    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
+    need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
+    if (need < 1.0) need = 1.0;
+    m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    if (m > 0.5 * (double)nz) {
+        /* even two layers would need more than max_substeps at this Courant number: let
+           it rise to the scheme's stability limit before giving up to the steady state */
+        cour = p->order == 2 ? 0.5 : 1.0;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
+        m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    }
+    if ((p->S > 0.0 && p->S * dt / h >= p->relax_after) || m > 0.5 * (double)nz) {
+        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
+        st->coarsen = nz;
+        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, vals);
+    } else if (m == 1.0) {
+        double tau = dt / need;
+        nsub = (int)need;
         st->substeps = p->S > 0.0 ? nsub : 0;
-#ifndef SEGREMIX_NO_ORDER2
-        if (p->order == 2)
-            segremix__order2(nz, c, r, nsub, phi, ws);
-        else
-#endif
-        {
-            int n;
-            if (r > 0.0) segremix__be_pivots(nz, r, inv);
-            for (n = 0; n < nsub; n++) {
-                if (c > 0.0) segremix__seg1(nz, c, phi);
-                if (r > 0.0) segremix__be_solve(nz, inv, phi, q);
-            }
-        }
-        if (rest > 0.0) {
-            double rate = SEGREMIX__PI * p->S / h, theta, *eq = ws + 3 * (nz + 1);
-            if (p->D > 0.0) rate += SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h); /* h*h may be 0 */
-            theta = SEGREMIX_EXP(-rate * rest);
-            memcpy(eq, phi, (size_t)nz * sizeof(double));
-            segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, eq, tmp);
-            for (k = 0; k < nz; k++) phi[k] = eq[k] + theta * (phi[k] - eq[k]);
-            st->regime = SEGREMIX_REGIME_RELAXED;
-            st->relax = theta;
-        }
+        segremix__substeps(p->order, nz, p->S * tau / dz, p->D * tau / dz / dz, nsub, phi, inner);
+    } else {
+        /* Too stiff for max_substeps on this grid: the same scheme on nc = nz/m layers,
+           where max_substeps are enough, between exact conservative remaps. Bounded,
+           conservative, no new extrema beyond the scheme's own; only resolution is lost. */
+        int nc = nz / (int)m;
+        double dzc = h / (double)nc, tau;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
+        if (need < 1.0) need = 1.0;
+        nsub = (int)need;
+        tau = dt / need;
+        segremix__faces(nz, h, fa);
+        segremix__faces(nc, h, fb);
+        segremix__remap(nz, fa, phi, nc, dzc, vals);
+        segremix__substeps(p->order, nc, p->S * tau / dzc, p->D * tau / dzc / dzc, nsub, vals, inner);
+        segremix__remap(nc, fb, vals, nz, dz, phi);
+        st->regime = SEGREMIX_REGIME_COARSE;
+        st->substeps = nsub;
+        st->coarsen = (int)m;
     }
     segremix__bound(nz, phi);
 }

@@ -224,7 +224,7 @@ static void test_stiff(void *work)
             int nz = 100;
             double h = 1e-3, S = 1.0, dt = cour * h / (S * nz), m0, m1;
             segremix_params p = P(S, 0.05 * S * h);
-            segremix_stats st = {0, 0, 0.0};
+            segremix_stats st = {0, 0, 0};
             fill(phi, nz, kind);
             m0 = sum(phi, nz);
             segremix_step_ex(&p, nz, h, dt, phi, NULL, work, segremix_work_size(nz), &st);
@@ -244,18 +244,42 @@ static void test_stiff(void *work)
     CHECK(capped, "S dt nz/h from 1e-3 to 1e6: sub-steps never exceed max_substeps");
     CHECK(worst_eq <= 1e-13, "S dt/h >= 100: the column is the steady state (3.4) with its own mean, worst %.3g", worst_eq);
     {
-        /* relaxation limit: theta -> 0 continuously as S dt/h grows below relax_after */
-        segremix_params p = P(1.0, 0.05);
-        segremix_stats st = {0, 0, 0.0};
-        int nz = 100, k;
-        double e = 0.0;
+        /* the coarse regime: S dt/h = 1.5 on 100 layers needs 167 sub-steps (334 at order
+           2), more than max_substeps = 64, so the call steps on nz/m layers. Against a fine
+           run that was allowed every sub-step, the difference is the scheme's own error on
+           the coarser grid: for these data at 25-50 layers that is 1-2e-2 in L1 (the
+           first-order error at dz = 1/25 measured in check_plain), so 3e-2 is the bound. */
+        segremix_params p = P(1.0, 0.02), pf;
+        segremix_stats st = {0, 0, 0};
+        int nz = 100, k, kind;
+        for (kind = 1; kind <= 2; kind++) {
+            double e = 0.0, rise = 0.0;
+            fill(phi, nz, kind);
+            memcpy(ref, phi, sizeof phi);
+            pf = p;
+            pf.max_substeps = 100000;
+            segremix_step_ex(&p, nz, 1.0, 1.5, phi, NULL, work, segremix_work_size(nz), &st);
+            segremix_step(&pf, nz, 1.0, 1.5, ref, NULL, work);
+            for (k = 0; k < nz; k++) e += fabs(phi[k] - ref[k]) / nz;
+            for (k = 1; k < nz; k++) if (phi[k] - phi[k - 1] > rise) rise = phi[k] - phi[k - 1];
+            CHECK(st.regime == SEGREMIX_REGIME_COARSE && st.substeps <= p.max_substeps && st.coarsen > 1,
+                  "kind %d, S dt/h = 1.5: coarse regime (regime %d, %d sub-steps on nz/%d layers)",
+                  kind, st.regime, st.substeps, st.coarsen);
+            CHECK(e <= 3e-2, "kind %d: coarse-regime result within 3e-2 (L1) of the fully sub-stepped one: %.3g", kind, e);
+            if (kind == 1)
+                CHECK(rise <= 1e-15, "reverse graded start: the coarse-regime result is non-increasing in z (largest rise %.3g)", rise);
+        }
+        /* and with relax_after = +Inf the coarsening runs out at m > nz/2: equilibrium */
+        p.relax_after = (double)INFINITY;
         fill(phi, nz, 4);
-        p.relax_after = 1e300;
-        segremix_step_ex(&p, nz, 1.0, 20.0, phi, NULL, work, segremix_work_size(nz), &st);
-        segremix_steady_state(nz, 0.05, 0.5, ref);
-        for (k = 0; k < nz; k++) if (fabs(phi[k] - ref[k]) > e) e = fabs(phi[k] - ref[k]);
-        CHECK(st.regime == SEGREMIX_REGIME_RELAXED && e < 1e-20 + 1e-13,
-              "relaxed regime at S dt/h = 20 reaches the steady state (worst %.3g, regime %d)", e, st.regime);
+        segremix_step_ex(&p, nz, 1.0, 1e3, phi, NULL, work, segremix_work_size(nz), &st);
+        segremix_steady_state(nz, 0.02, 0.5, ref);
+        {
+            double e = 0.0;
+            for (k = 0; k < nz; k++) if (fabs(phi[k] - ref[k]) > e) e = fabs(phi[k] - ref[k]);
+            CHECK(st.regime == SEGREMIX_REGIME_EQUILIBRIUM && e <= 1e-13,
+                  "relax_after = +Inf, S dt/h = 1e3: coarsening gives way to the steady state (regime %d, worst %.3g)", st.regime, e);
+        }
     }
 }
 

@@ -269,9 +269,10 @@ static void row_sweep(void)
                           "%s: explicit with ceil(C/courant) = %d sub-steps (got %d, regime %d)", row,
                           need, st.substeps, st.regime);
                 } else {
-                    CHECK(st.regime == 1 && st.substeps == p.max_substeps,
-                          "%s: relaxed after max_substeps (regime %d, substeps %d)", row, st.regime, st.substeps);
-                    CHECK(st.relax >= 0.0 && st.relax <= 1.0, "%s: relax factor %g in [0,1]", row, st.relax);
+                    CHECK(st.regime == 1 && st.substeps <= p.max_substeps,
+                          "%s: coarse grid after max_substeps (regime %d, substeps %d)", row, st.regime, st.substeps);
+                    CHECK(st.coarsen == (int)ceil((double)need / p.max_substeps),
+                          "%s: coarsened by ceil(n/max_substeps) (got %d)", row, st.coarsen);
                 }
                 /* uniform initial data: phi_z starts 0 and its boundary values are <= 0,
                  * so the exact solution is non-increasing in z; so is any monotone data
@@ -605,13 +606,17 @@ static void row_extreme_finite(void)
                 }
             }
     {
-        /* a tiny Courant number: the sub-step count overflows any int, capped */
+        /* a tiny Courant number: the sub-step count overflows any int. Even two layers
+           would need more than max_substeps, so the call lets the Courant number rise to
+           its stability limit (1 sub-step at S dt nz/h = 0.5) instead of jumping to the
+           steady state, which would be wrong at S dt/h = 0.01 */
         segremix_params p = segremix_params_default(1.0, 1e-3);
         segremix_stats st;
         p.courant = 1e-300;
         stab_profile(STAB_RANDOM, phi, nz, 3u);
         st = call_checked("courant=1e-300", &p, nz, 1.0, 0.01, phi, NULL, out);
-        CHECK(st.regime == 1 && st.substeps == p.max_substeps, "courant=1e-300: capped (regime %d, %d sub-steps)",
+        CHECK(st.regime == 0 && st.substeps >= 1 && st.substeps <= p.max_substeps,
+              "courant=1e-300: capped at the stability limit, not the steady state (regime %d, %d sub-steps)",
               st.regime, st.substeps);
     }
     free(phi);

@@ -64,7 +64,7 @@ int main(int argc, char **argv)
         for (cour = 0.1; cour <= 1.01e6; cour *= 10.0) {
             double dt = cour / NZ, best = 1e300;
             int rep, calls = 2000;
-            segremix_stats st = {0, 0, 0.0};
+            segremix_stats st = {0, 0, 0};
             for (rep = 0; rep < 5; rep++) {
                 double t;
                 int c;

@@ -219,6 +219,90 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 /* ==== host helpers: declarations ==== */
 #ifndef SEGREMIX_NO_HOST
+/* What every shallow-flow host writes around segremix_step, so it need not.
+   Conventions as in the core: layer 0 is the base, nz uniform sigma layers,
+   zeta = z/h in [0,1]; velocities are the host's (any consistent units).
+   All return SEGREMIX_OK or a negative SEGREMIX_ERR_* code; on error no
+   output is written. Pure functions of their arguments: thread-safe. */
+
+/* Shapes u(zeta)/ubar of the downslope velocity through the depth. */
+#define SEGREMIX_PROFILE_PLUG    0  /* u = ubar                                  */
+#define SEGREMIX_PROFILE_LINEAR  1  /* u = ubar (alpha + 2(1-alpha) zeta), Gray & Kokelaar (2010) */
+#define SEGREMIX_PROFILE_BAGNOLD 2  /* u = ubar (5/3)(1 - (1-zeta)^(3/2)), no slip                */
+
+/* segremix_profile_layers: layer averages of a velocity-profile shape.
+   [in]  kind   SEGREMIX_PROFILE_PLUG, _LINEAR or _BAGNOLD
+   [in]  alpha  LINEAR only: basal slip u(0)/ubar, in [0,1] (1 = plug,
+                0 = simple shear); ignored by the other kinds
+   [in]  nz     number of layers, >= 1
+   [out] f      nz values: f[k] = average of u/ubar over layer k (exact for
+                each shape), so layer k moves at ubar*f[k]; sum(f)/nz = 1 to
+                round-off, hence sum over layers of (h/nz) ubar f[k] = h ubar.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE (nz < 1) or
+   SEGREMIX_ERR_PARAMS (unknown kind, alpha not in [0,1]). */
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f);
+
+/* segremix_sigma_flux: the sigma-coordinate face flux w that a host's
+   horizontal step implies, in the form segremix_step takes.
+   A host that moves layer k horizontally with volume flux q_k (per unit
+   width: thickness times velocity) changes its thickness at the rate
+   -div[k], div[k] = dq_k/dx (1-D: (q_k(x+dx/2) - q_k(x-dx/2))/dx; 2-D: add
+   the y part). The sigma layers must stay uniform, h_new/nz each, so mass
+   crosses the layer interfaces with the upward volume flux
+       w[0] = 0,  w[k+1] = w[k] + (mean(div) - div[k]),  w[nz] = 0,
+   the discrete form of dw/dz = -(du/dx + dv/dy) relative to the moving
+   sigma surfaces. After a host step of length dt, h_new = h_old -
+   dt*sum_k div[k], and layer k of the host's transported state has the
+   thickness h_old/nz - dt*div[k] = h_new/nz + dt*(w[k+1]-w[k]): exactly the
+   intermediate layers on which segremix_step(..., h_new, dt, phi, w, ...)
+   expects phi (w does not depend on dt).
+   [in]  nz   number of layers, >= 1
+   [in]  div  nz values, horizontal divergence of the layer volume fluxes
+              (length/time: flux per unit width over length), layer 0 = base
+   [out] w    nz+1 face values (length/time), w[0] = w[nz] = 0 exactly.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_W (a non-finite div). Plug flow with a flat surface gives
+   w = 0 (pass NULL to segremix_step instead). */
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
+
+/* segremix_layer_thickness: the intermediate layer thicknesses
+   t[k] = h/nz + dt*(w[k+1]-w[k]) (w[0], w[nz] taken as 0) on which
+   segremix_step reads phi. A conservative host divides its transported
+   small-particle content of layer k by t[k] to get the phi to pass.
+   [in]  nz, h, dt  as for segremix_step (h >= 0, dt >= 0, finite)
+   [in]  w          nz+1 face fluxes, or NULL (then t[k] = h/nz)
+   [out] t          nz thicknesses (units of h)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
+   some t[k] <= 0 while h > 0: the host's step is too long for its shear). */
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t);
+
+/* segremix_column_flux: depth average of f*phi, (1/nz) sum_k f[k] phi[k].
+   With f from segremix_profile_layers, the depth-integrated downslope flux
+   of small particles is h*ubar*(*fphi); with f = NULL it is the column
+   mean of phi (the small-particle volume per unit area is h*(*fphi)).
+   [in]  nz    number of layers, >= 1
+   [in]  phi   nz concentrations in [0,1], layer 0 = base
+   [in]  f     nz profile weights, or NULL for 1 (plug)
+   [out] fphi  the average (dimensionless, times ubar for a velocity)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_PHI (phi not finite or outside [0,1] beyond SEGREMIX_PHI_TOL),
+   SEGREMIX_ERR_PARAMS (non-finite f). */
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi);
+
+/* segremix_column_mean: (1/nz) sum_k phi[k], the depth-averaged small-
+   particle fraction. Same as segremix_column_flux with f = NULL. */
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean);
+
+/* segremix_column_equilibrium: set phi to the steady state of eq. (3.4)
+   that the column relaxes to, keeping its mean: z0 = D/(S h) from p
+   (z0 = +inf when S = 0: uniform). Use it to initialise a settled flow.
+   [in]     p    parameters (S, D used), h >= 0 the depth (units of S, D)
+   [in,out] phi  nz concentrations; untouched when h == 0 or nz == 1
+   Returns SEGREMIX_OK or the codes of segremix_column_mean and
+   segremix_steady_state; SEGREMIX_ERR_PARAMS for bad S, D;
+   SEGREMIX_ERR_DEPTH for h < 0 or not finite. */
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi);
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: declarations ==== */
@@ -675,6 +759,102 @@ SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, doubl
 
 /* ==== host helpers: implementation ==== */
 #ifndef SEGREMIX_NO_HOST
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f)
+{
+    int k;
+    if (!f) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (kind != SEGREMIX_PROFILE_PLUG && kind != SEGREMIX_PROFILE_LINEAR &&
+        kind != SEGREMIX_PROFILE_BAGNOLD) return SEGREMIX_ERR_PARAMS;
+    if (kind == SEGREMIX_PROFILE_LINEAR && !(alpha >= 0.0 && alpha <= 1.0)) return SEGREMIX_ERR_PARAMS;
+    for (k = 0; k < nz; k++) {
+        double za = (double)k / (double)nz, zb = (double)(k + 1) / (double)nz;
+        if (kind == SEGREMIX_PROFILE_PLUG) f[k] = 1.0;
+        else if (kind == SEGREMIX_PROFILE_LINEAR) f[k] = alpha + (1.0 - alpha) * (za + zb);
+        else { /* mean of (5/3)(1-(1-z)^1.5) over [za,zb]: its integral is (5/3)(z + 0.4 (1-z)^2.5) */
+            double a = 1.0 - za, b = 1.0 - zb;
+            f[k] = (5.0 / 3.0) * (1.0 - 0.4 * (a * a * SEGREMIX_SQRT(a) - b * b * SEGREMIX_SQRT(b)) * (double)nz);
+        }
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
+{
+    int k;
+    double mean = 0.0;
+    if (!div || !w) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!segremix__finite(div[k])) return SEGREMIX_ERR_W;
+        mean += div[k];
+    }
+    if (!segremix__finite(mean)) return SEGREMIX_ERR_W;
+    mean /= (double)nz;
+    w[0] = 0.0;
+    for (k = 0; k + 1 < nz; k++) w[k + 1] = w[k] + (mean - div[k]);
+    w[nz] = 0.0; /* the telescoped sum is round-off here; the surface is a material surface */
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t)
+{
+    int k;
+    if (!t) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
+    if (w) {
+        for (k = 1; k < nz; k++) if (!segremix__finite(w[k])) return SEGREMIX_ERR_W;
+        for (k = 0; k < nz && h > 0.0; k++) {
+            double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
+            if (!(h / (double)nz + dt * (wr - wl) > 0.0)) return SEGREMIX_ERR_W;
+        }
+    }
+    for (k = 0; k < nz; k++) {
+        double wl = (w && k > 0) ? w[k] : 0.0, wr = (w && k + 1 < nz) ? w[k + 1] : 0.0;
+        t[k] = h / (double)nz + dt * (wr - wl);
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi)
+{
+    int k;
+    double s = 0.0;
+    if (!phi || !fphi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!(phi[k] >= -SEGREMIX_PHI_TOL && phi[k] <= 1.0 + SEGREMIX_PHI_TOL)) return SEGREMIX_ERR_PHI;
+        if (f && !segremix__finite(f[k])) return SEGREMIX_ERR_PARAMS;
+        s += (f ? f[k] : 1.0) * phi[k];
+    }
+    *fphi = s / (double)nz;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean)
+{
+    return segremix_column_flux(nz, phi, (const double *)0, mean);
+}
+
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi)
+{
+    double m, z0;
+    int rc;
+    if (!p || !phi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(p->S >= 0.0) || !(p->D >= 0.0) || !segremix__finite(p->S) || !segremix__finite(p->D))
+        return SEGREMIX_ERR_PARAMS;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    rc = segremix_column_mean(nz, phi, &m);
+    if (rc != SEGREMIX_OK) return rc;
+    if (h == 0.0 || nz == 1) return SEGREMIX_OK;
+    if (m < 0.0) m = 0.0; /* within SEGREMIX_PHI_TOL of the range */
+    if (m > 1.0) m = 1.0;
+    z0 = p->S > 0.0 ? p->D / (p->S * h) : 1e300; /* no segregation: uniform */
+    return segremix_steady_state(nz, z0, m, phi);
+}
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: implementation ==== */

@@ -10,3 +10,9 @@ $(BUILD)/examples/avalanche: examples/avalanche.c $(HDR) tests/test.h
 
 TEST_BINS += $(BUILD)/examples/avalanche
 DEMO := $(BUILD)/examples/avalanche
+
+$(BUILD)/examples/chute: examples/chute.c $(HDR) tests/test.h
+	@mkdir -p $(@D)
+	$(EX_CC) $< -o $@ $(LDLIBS)
+
+TEST_BINS += $(BUILD)/examples/chute

@@ -16,3 +16,25 @@ $(BUILD)/examples/chute: examples/chute.c $(HDR) tests/test.h
 	$(EX_CC) $< -o $@ $(LDLIBS)
 
 TEST_BINS += $(BUILD)/examples/chute
+
+# `make install PREFIX=...` (the Makefile installs the header): a pkg-config file and,
+# for Fortran hosts, the iso_c_binding module source with its C translation unit.
+SEGREMIX_VERSION := $(shell sed -n 's/^\#define SEGREMIX_VERSION_STRING "\(.*\)"/\1/p' $(HDR))
+.PHONY: install-extra
+install: install-extra
+install-extra:
+	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/share/segremix/fortran
+	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' '' \
+	  'Name: segremix' \
+	  'Description: particle-size segregation and remixing in avalanche columns (single-header C99)' \
+	  'Version: $(SEGREMIX_VERSION)' 'Cflags: -I$${includedir}' 'Libs: -lm' \
+	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/segremix.pc
+	chmod 644 $(DESTDIR)$(PREFIX)/lib/pkgconfig/segremix.pc
+	install -m 644 examples/fortran/segremix.f90 examples/fortran/segremix_impl.c \
+	  $(DESTDIR)$(PREFIX)/share/segremix/fortran/
+
+$(BUILD)/install/test_install: examples/install_check.sh $(HDR) examples/host.mk
+	@mkdir -p $(@D)
+	cp $< $@ && chmod +x $@
+
+TEST_BINS += $(BUILD)/install/test_install

@@ -386,18 +386,21 @@ static int write_phi_svg(const run *r, const char *path)
 {
     FILE *fp = fopen(path, "w");
     int j, i, k, nz = r->c.nz, W = 1000, ph = 110, top = 30;
-    double sx = W / r->c.L, sz = 60.0 / r->c.h0; /* vertical exaggeration shown in the title */
+    double sx = W / r->c.L, sz;
     if (!fp) return -1;
     fprintf(fp, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
                 "font-family=\"sans-serif\" font-size=\"12\">\n", W + 20, top + NFRAME * ph + 40);
     fprintf(fp, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
     fprintf(fp, "<text x=\"10\" y=\"18\">Small-particle fraction phi(x, z) in a Savage-Hutter dam break "
-                "(%s, S=%g, D=%g, nx=%d, nz=%d; vertical scale x%.0f). Light: fines, dark: coarse.</text>\n",
+                "(%s, S=%g, D=%g, nx=%d, nz=%d). Light: fines, dark: coarse.</text>\n",
             r->c.profile == SEGREMIX_PROFILE_PLUG ? "plug flow" : "linear shear", r->c.S, r->c.D,
-            r->c.nx, nz, sz / sx);
+            r->c.nx, nz);
     for (j = 0; j < NFRAME; j++) {
-        double base = top + (j + 1) * ph - 10;
-        fprintf(fp, "<text x=\"14\" y=\"%.1f\">t = %.2f</text>\n", base - 70, r->frame_t[j]);
+        double base = top + (j + 1) * ph - 10, hmax = 0.0;
+        for (i = 0; i < r->c.nx; i++) hmax = hmax > r->frame_h[j][i] ? hmax : r->frame_h[j][i];
+        sz = 80.0 / (hmax > 0.0 ? hmax : 1.0); /* each panel fills its height: exaggeration printed */
+        fprintf(fp, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">t = %.2f, max depth %.3f h0, "
+                    "vertical scale x%.0f</text>\n", W + 10, base - 85, r->frame_t[j], hmax, sz / sx);
         fprintf(fp, "<line x1=\"10\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" stroke=\"black\"/>\n",
                 base, W + 10, base);
         for (i = 0; i < r->c.nx; i++) {

@@ -624,10 +624,15 @@ int main(int argc, char **argv)
         double mf = zone_mean(r, xt, xf, &basal), mt = zone_mean(r, 0.0, xt, &basal_tail);
         printf("depth-mean phi: front zone [%.2f, %.2f] %.4f (basal layer %.4f), body [0, %.2f] %.4f (basal %.4f)\n",
                xt, xf, mf, basal, xt, mt, basal_tail);
-        if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0)
+        if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0) {
             CHECK(mf < c.phi0 - 0.05 && mt > c.phi0,
                   "breaking size-segregation wave: coarse-rich front (%.4f < %.2f), fines left in the body (%.4f)",
                   mf, c.phi0 - 0.05, mt);
+            /* segregation alone would put fines at the base everywhere; coarse grains at the
+               base of the front got there by being overrun (recirculation) */
+            CHECK(basal < 0.5 && basal_tail > 0.5, "coarse grains overrun into the base of the front (basal phi "
+                  "%.4f there, %.4f in the body)", basal, basal_tail);
+        }
     }
     for (j = 0; j < NFRAME; j++) {
         int np, nv;

@@ -17,6 +17,13 @@ $(BUILD)/examples/chute: examples/chute.c $(HDR) tests/test.h
 
 TEST_BINS += $(BUILD)/examples/chute
 
+# The same C sources as C++11 (they are valid in both), built and run too.
+$(BUILD)/examples/%_cxx: examples/%.c $(HDR) tests/test.h
+	@mkdir -p $(@D) $(BUILD)/demo
+	g++ -std=c++11 -x c++ -O2 $(WARN) -I. $< -o $@ $(LDLIBS)
+
+TEST_BINS += $(BUILD)/examples/avalanche_cxx $(BUILD)/examples/chute_cxx
+
 # `make install PREFIX=...` (the Makefile installs the header): a pkg-config file and,
 # for Fortran hosts, the iso_c_binding module source with its C translation unit.
 SEGREMIX_VERSION := $(shell sed -n 's/^\#define SEGREMIX_VERSION_STRING "\(.*\)"/\1/p' $(HDR))

@@ -610,9 +610,10 @@ int main(int argc, char **argv)
     CHECK(r->bad_phi == 0, "phi = content / intermediate thickness stayed in [0,1] (%d excursions)", r->bad_phi);
     CHECK(r->negative_h == 0 && r->rejected == 0, "host CFL step never emptied a layer (%ld rejections)",
           r->rejected);
-    CHECK(r->regime_count[1] + r->regime_count[2] > 0,
-          "thin front cells took the host dt through the stiff regimes (%ld relaxed, %ld equilibrium calls)",
-          r->regime_count[1], r->regime_count[2]);
+    if (c.nz > 1) /* one layer has nothing to segregate */
+        CHECK(r->regime_count[1] + r->regime_count[2] > 0,
+              "thin front cells took the host dt through the stiff regimes (%ld relaxed, %ld equilibrium calls)",
+              r->regime_count[1], r->regime_count[2]);
     xf = front(r);
     xe = exact_front(r, r->t_final);
     relerr = fabs(xf - xe) / (xe - c.xgate);
@@ -624,7 +625,7 @@ int main(int argc, char **argv)
         double mf = zone_mean(r, xt, xf, &basal), mt = zone_mean(r, 0.0, xt, &basal_tail);
         printf("depth-mean phi: front zone [%.2f, %.2f] %.4f (basal layer %.4f), body [0, %.2f] %.4f (basal %.4f)\n",
                xt, xf, mf, basal, xt, mt, basal_tail);
-        if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0) {
+        if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0 && c.nz > 1) {
             CHECK(mf < c.phi0 - 0.05 && mt > c.phi0,
                   "breaking size-segregation wave: coarse-rich front (%.4f < %.2f), fines left in the body (%.4f)",
                   mf, c.phi0 - 0.05, mt);
@@ -706,6 +707,8 @@ int main(int argc, char **argv)
             }
             printf("dam-break study: observed order of the L1 depth error %.2f, %.2f\n", log(e[0] / e[1]) / log(2.0),
                    log(e[1] / e[2]) / log(2.0));
+            if (c.passive) printf("dam-break study: --passive switches K on the sign of du/dx, which round-off "
+                                  "in the reservoir flips; expect this check to fail (see cell_K)\n");
             CHECK(e[1] < e[0] && e[2] < e[1], "L1 depth error against the exact fan falls with resolution "
                   "(%.5f, %.5f, %.5f)", e[0], e[1], e[2]);
         }

@@ -255,8 +255,9 @@ SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double 
    the y part). The sigma layers must stay uniform, h_new/nz each, so mass
    crosses the layer interfaces with the upward volume flux
        w[0] = 0,  w[k+1] = w[k] + (mean(div) - div[k]),  w[nz] = 0,
-   the discrete form of dw/dz = -(du/dx + dv/dy) relative to the moving
-   sigma surfaces. After a host step of length dt, h_new = h_old -
+   the discrete form of the flux through the sigma surface zeta,
+   W(zeta) = zeta d(h ubar)/dx - d(h ubar F(zeta))/dx with F = int_0^zeta f:
+   exact at the faces when div comes from exact layer averages f[k]. After a host step of length dt, h_new = h_old -
    dt*sum_k div[k], and layer k of the host's transported state has the
    thickness h_old/nz - dt*div[k] = h_new/nz + dt*(w[k+1]-w[k]): exactly the
    intermediate layers on which segremix_step(..., h_new, dt, phi, w, ...)
@@ -275,7 +276,7 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
    segremix_step reads phi. A conservative host divides its transported
    small-particle content of layer k by t[k] to get the phi to pass.
    [in]  nz, h, dt  as for segremix_step (h >= 0, dt >= 0, finite)
-   [in]  w          nz+1 face fluxes, or NULL (then t[k] = h/nz)
+   [in, optional] w nz+1 face fluxes, or NULL (then t[k] = h/nz)
    [out] t          nz thicknesses (units of h)
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
    SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
@@ -288,7 +289,7 @@ SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const dou
    mean of phi (the small-particle volume per unit area is h*(*fphi)).
    [in]  nz    number of layers, >= 1
    [in]  phi   nz concentrations in [0,1], layer 0 = base
-   [in]  f     nz profile weights, or NULL for 1 (plug)
+   [in, optional] f  nz profile weights, or NULL for 1 (plug)
    [out] fphi  the average (dimensionless, times ubar for a velocity)
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
    SEGREMIX_ERR_PHI (phi not finite or outside [0,1] beyond SEGREMIX_PHI_TOL),

@@ -416,7 +416,7 @@ static int write_phi_svg(const run *r, const char *path)
                     if (strcmp(col, col2) != 0) break;
                     k2++;
                 }
-                fprintf(fp, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
+                fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"/>\n",
                         10 + i * r->dx * sx, base - h * k2 / nz * sz, r->dx * sx + 0.3,
                         h * (k2 - k) / nz * sz + 0.3, col);
                 k = k2;

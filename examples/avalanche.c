@@ -625,6 +625,28 @@ int main(int argc, char **argv)
         double mf = zone_mean(r, xt, xf, &basal), mt = zone_mean(r, 0.0, xt, &basal_tail);
         printf("depth-mean phi: front zone [%.2f, %.2f] %.4f (basal layer %.4f), body [0, %.2f] %.4f (basal %.4f)\n",
                xt, xf, mf, basal, xt, mt, basal_tail);
+        {
+            /* flux-weighted against volume-weighted phi: with the shear the (coarse) surface
+               layers move fastest, so the fines' share of the downslope flux is smaller than
+               their share of the volume in segregated columns */
+            double fsum = 0.0, vsum = 0.0, qsum = 0.0;
+            int i;
+            for (i = 0; i < c.nx; i++) {
+                double u = velocity(r->h[i], r->hu[i]), fphi, mean;
+                if (r->h[i] < c.hthr) continue;
+                for (j = 0; j < c.nz; j++) r->phi[j] = cell_phi(r, r->h, r->cc, i, j);
+                segremix_column_flux(c.nz, r->phi, r->f, &fphi);
+                segremix_column_mean(c.nz, r->phi, &mean);
+                fsum += r->h[i] * u * fphi;
+                vsum += r->h[i] * u * mean;
+                qsum += r->h[i] * u;
+            }
+            printf("downslope flux at t = %g: fines' share of the flux %.4f, flux-weighted depth-mean phi %.4f\n",
+                   r->t_final, fsum / qsum, vsum / qsum);
+            if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0 && c.nz > 1)
+                CHECK(fsum < vsum, "shear carries the coarse surface ahead: fines' flux share %.4f < %.4f", fsum / qsum,
+                      vsum / qsum);
+        }
         if (c.profile == SEGREMIX_PROFILE_LINEAR && c.alpha < 1.0 && c.nz > 1) {
             CHECK(mf < c.phi0 - 0.05 && mt > c.phi0,
                   "breaking size-segregation wave: coarse-rich front (%.4f < %.2f), fines left in the body (%.4f)",

@@ -203,6 +203,30 @@ int main(int argc, char **argv)
         CHECK(fabs(ma - (1 - Z_R)) < 1e-12, "graded series at t = 0.05 keeps the mean %.2f (%.2e)", 1 - Z_R,
               fabs(ma - (1 - Z_R)));
     }
+#ifdef SEGREMIX_EXACT_Z0_MIN
+    {
+        /* the library's exact solutions (segremix_exact_*, independent code: image/Fourier
+           forms with scaled coefficients) against the series above */
+        static const double ts[4] = {0.01, 0.1, 0.5, 2.0};
+        double a[40], b[40], diff = 0.0;
+        int kind, j, k, rc = 0;
+        for (kind = 0; kind < 2; kind++)
+            for (j = 0; j < 4; j++) {
+                segremix_exact s;
+                exact1d e;
+                exact_init(&e, kind == 1, PHI_M);
+                exact_layers(&e, ts[j], 40, a);
+                rc |= segremix_exact_init(&s, kind == 1 ? SEGREMIX_EXACT_NORMAL : SEGREMIX_EXACT_HOMOGENEOUS,
+                                          kind == 1 ? Z_R : PHI_M, D_r / S_r);
+                rc |= segremix_exact_cells(&s, S_r * ts[j], 40, b);
+                for (k = 0; k < 40; k++) diff = fabs(a[k] - b[k]) > diff ? fabs(a[k] - b[k]) : diff;
+            }
+        printf("chute: this file's series against segremix_exact_cells: max difference %.2e\n", diff);
+        /* both evaluate the same convergent series to ~1e-13 (tests/test_exact.c); 1e-11
+           leaves room for the ln(omega_b/omega_a) cancellation in thin layers */
+        CHECK(rc == 0 && diff < 1e-11, "reference agrees with segremix_exact_cells (%.2e)", diff);
+    }
+#endif
     printf("chute: plug flow u0 = 1, S_r = %g, D_r = %g, x in [0, %g], t = %g; first-order upwind + segremix_step, "
            "dt = dx/2\n", S_r, D_r, X_LEN, T_END);
     for (kase = 0; kase < 3; kase++) {

@@ -601,9 +601,10 @@ int main(int argc, char **argv)
     run_init(r, &c);
     run_all(r);
     report_run(r, "main run");
-    /* masses: round-off only. Each step changes a sum of ~nx*nz terms by rounding errors
-       of a few ulps each, so the budget is steps * nx * nz * eps (a worst case). */
-    steps_budget = (double)r->steps * c.nx * c.nz * 2.2e-16;
+    /* masses: round-off only. The transport's fluxes cancel in pairs and each column step
+       keeps its content to a few ulps, so the total may move by a few ulps per step,
+       accumulated linearly: 16 eps per step (the rule examples/chute.c uses too). */
+    steps_budget = 16.0 * (double)r->steps * 2.220446e-16;
     for (a = 0; a < 3; a++)
         CHECK(r->massdev[a] <= steps_budget, "mass of %s conserved: max relative change %.3e <= %.1e",
               a == 0 ? "bulk" : a == 1 ? "small grains" : "large grains", r->massdev[a], steps_budget);

@@ -22,7 +22,7 @@
  * size-segregation wave that makes a coarse-rich front.
  *
  * The column step takes the host's own dt everywhere, also in the thin front where
- * S dt / h is huge (segremix relaxes to equilibrium there); dry cells (h == 0) are skipped.
+ * S dt / h is huge (segremix coarsens its grid or sets the equilibrium there); dry cells (h == 0) are skipped.
  *
  * Usage: avalanche [--plug] [--alpha A] [--fingering] [--nx N] [--nz N] [--tend T]
  *                  [--out DIR] [--quiet]
@@ -556,7 +556,7 @@ static void default_cfg(cfg *c)
 static void report_run(const run *r, const char *name)
 {
     printf("%s: %ld steps (%ld rejected and halved), %ld column calls, substeps mean %.2f max %d; "
-           "regimes explicit %ld relaxed %ld equilibrium %ld\n",
+           "regimes explicit %ld coarse %ld equilibrium %ld\n",
            name, r->steps, r->rejected, r->calls, r->calls ? (double)r->substeps_total / r->calls : 0.0,
            r->substeps_max, r->regime_count[0], r->regime_count[1], r->regime_count[2]);
     printf("%s: max relative mass change over the run: bulk %.3e small %.3e large %.3e\n", name,
@@ -613,7 +613,7 @@ int main(int argc, char **argv)
           r->rejected);
     if (c.nz > 1) /* one layer has nothing to segregate */
         CHECK(r->regime_count[1] + r->regime_count[2] > 0,
-              "thin front cells took the host dt through the stiff regimes (%ld relaxed, %ld equilibrium calls)",
+              "thin front cells took the host dt through the stiff regimes (%ld coarse-grid, %ld equilibrium calls)",
               r->regime_count[1], r->regime_count[2]);
     xf = front(r);
     xe = exact_front(r, r->t_final);

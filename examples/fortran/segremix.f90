@@ -22,7 +22,7 @@ module segremix
        SEGREMIX_ERR_PARAMS = -5, SEGREMIX_ERR_PHI = -6, SEGREMIX_ERR_W = -7, &
        SEGREMIX_ERR_WORK = -8, SEGREMIX_ERR_ALIAS = -9
   integer(c_int), parameter, public :: SEGREMIX_REGIME_EXPLICIT = 0, &
-       SEGREMIX_REGIME_RELAXED = 1, SEGREMIX_REGIME_EQUILIBRIUM = 2
+       SEGREMIX_REGIME_COARSE = 1, SEGREMIX_REGIME_EQUILIBRIUM = 2
   integer(c_int), parameter, public :: SEGREMIX_PROFILE_PLUG = 0, &
        SEGREMIX_PROFILE_LINEAR = 1, SEGREMIX_PROFILE_BAGNOLD = 2
 
@@ -40,7 +40,7 @@ module segremix
   type, bind(c), public :: segremix_stats
      integer(c_int) :: substeps
      integer(c_int) :: regime
-     real(c_double) :: relax
+     integer(c_int) :: coarsen      ! grid coarsened by this factor (1: not at all)
   end type segremix_stats
 
   public :: segremix_params_default, segremix_work_size, segremix_step, segremix_step_ex, &

@@ -49,9 +49,13 @@ $(BUILD)/examples/column: examples/column.c $(HDR)
 	@mkdir -p $(@D)
 	gcc -std=c99 -O2 $(WARN) -I. $< -o $@ $(LDLIBS)
 
+# The showcase host (set by examples/host.mk), then the short error-against-run-time
+# table of the validation report (tests/report.mk).
 DEMO ?= $(BUILD)/examples/column
-demo: $(DEMO)
+demo: $(DEMO) $(BUILD)/bench/report
 	./$(DEMO)
+	@echo
+	@./$(BUILD)/bench/report --short
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include

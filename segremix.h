@@ -47,9 +47,14 @@
      SEGREMIX_NO_EXACT        leave out the paper's exact solutions
      SEGREMIX_NO_HOST         leave out the host helpers (profiles, face fluxes)
      SEGREMIX_NO_COLUMNS      leave out the many-column step
+     SEGREMIX_ALLOW_FAST_MATH build the implementation under -ffast-math anyway (it stops
+                              with #error otherwise): the input checks still hold, the mass
+                              is then kept only to about nz eps per call
      SEGREMIX_EXP, SEGREMIX_LOG, SEGREMIX_LOG1P, SEGREMIX_EXPM1, SEGREMIX_SQRT,
      SEGREMIX_FABS, SEGREMIX_CEIL, SEGREMIX_COS
                               replacements for the libm functions used
+     SEGREMIX_SIN, SEGREMIX_ERFC
+                              the same, used by the exact solutions only
 
    THE SCHEME (order 1, the default)
      The column has nz uniform layers of thickness dz = h/nz. One call to segremix_step:
@@ -67,14 +72,16 @@
         exact cell averages of the steady state (3.4) with its own mean: every initial
         state has then relaxed to within e^{-8 pi} (diffusive decay) or has finished
         segregating (D = 0 needs at most 2h/S). If more than params.max_substeps sub-steps
-        (default 64) would be needed, max_substeps are done and the rest of the step is an
-        exponential relaxation towards that steady state, phi <- phi_s + theta (phi - phi_s)
-        with theta = exp(-(pi S/h + pi^2 D/h^2) t_rest). The work of one call is therefore
-        capped at max_substeps flux passes and tridiagonal solves plus O(nz).
+        (default 64) would be needed below that, the column is remapped exactly onto
+        nz/m layers, m = ceil(n/max_substeps), stepped there by the same scheme with at
+        most max_substeps sub-steps, and remapped back: bounded, conservative, no new
+        extrema, only coarser for that call. The work of one call is therefore capped at
+        max_substeps flux passes and tridiagonal solves plus O(nz).
      Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
-     Order 2 (params.order = 2) is described at segremix_params.
+     Order 2 (params.order = 2) is described at segremix_params; order 1 stays the
+     default because it is the cheapest per call (docs/validation.md compares them).
 
    THREADS
      Every function is reentrant: columns may be stepped from many threads at once, each
@@ -94,7 +101,12 @@
 
 #ifndef SEGREMIX_DEF
 #ifdef SEGREMIX_STATIC
+#if defined(__GNUC__) || defined(__clang__)
+/* a private copy need not use every function: no -Wunused-function for the rest */
+#define SEGREMIX_DEF static __attribute__((unused))
+#else
 #define SEGREMIX_DEF static
+#endif
 #else
 #define SEGREMIX_DEF extern
 #endif
@@ -118,14 +130,14 @@ enum {
     SEGREMIX_ERR_PARAMS = -5, /* S, D negative or not finite; bad order, max_substeps, courant, relax_after */
     SEGREMIX_ERR_PHI = -6,    /* phi NaN, Inf, or outside [0,1] by more than SEGREMIX_PHI_TOL */
     SEGREMIX_ERR_W = -7,      /* w not finite, or an intermediate layer thickness <= 0 */
-    SEGREMIX_ERR_WORK = -8,   /* workspace smaller than segremix_work_size(nz) */
+    SEGREMIX_ERR_WORK = -8,   /* workspace smaller than segremix_work_size(nz), or not aligned for double */
     SEGREMIX_ERR_ALIAS = -9   /* phi, w and work overlap */
 };
 
 /* How a call advanced the column (segremix_stats.regime). */
 enum {
     SEGREMIX_REGIME_EXPLICIT = 0,    /* all sub-steps done (or nothing to do) */
-    SEGREMIX_REGIME_RELAXED = 1,     /* max_substeps done, then relaxed towards the steady state */
+    SEGREMIX_REGIME_COARSE = 1,      /* too stiff for max_substeps: stepped on a coarser grid */
     SEGREMIX_REGIME_EQUILIBRIUM = 2  /* set to the steady state (3.4) with the column's own mean */
 };
 
@@ -134,10 +146,14 @@ enum {
      S            segregation velocity, >= 0, length/time (the units of h and dt)
      D            remixing diffusivity, >= 0, length^2/time
      order        1 (default): first-order Godunov + backward Euler, Lie splitting per sub-step.
-                  2: limited linear reconstruction (MC limiter) with Heun's method in each
-                  sub-step, and a second-order L-stable TR-BDF2 diffusion stage in Strang
-                  splitting; where TR-BDF2 would leave [0,1] that sub-step falls back to
-                  backward Euler, so every guarantee still holds. Sub-steps use courant/2.
+                  2: second order in z and t. Limited linear reconstruction (MC limiter)
+                  feeds the Godunov flux; each sub-step is the IMEX Runge-Kutta scheme
+                  ARS(2,2,2) (explicit segregation, L-stable implicit diffusion, no
+                  splitting, so the discrete steady state carries no time-step error), or
+                  Heun's method when D == 0. A sub-step whose result would leave [0,1]
+                  (possible at sharp fronts) is redone at first order, so every guarantee
+                  still holds. Sub-steps use courant/2 (the bound for the reconstruction).
+                  About 4x the cost of order 1 per call; 10-100x smaller errors.
      max_substeps cap on the sub-steps of one call, >= 1 (default 64)
      courant      Courant number S tau/dz of a sub-step, in (0, 1] (default 0.9)
      relax_after  S dt/h at or above which the call sets the steady state directly,
@@ -155,7 +171,7 @@ typedef struct segremix_params {
 typedef struct segremix_stats {
     int substeps;   /* segregation sub-steps performed */
     int regime;     /* SEGREMIX_REGIME_* */
-    double relax;   /* theta of the relaxation (1 when none, 0 at equilibrium) */
+    int coarsen;    /* the grid was coarsened by this factor (1: not at all; nz: equilibrium) */
 } segremix_stats;
 
 /* segremix_params_default: the parameters above with segregation velocity S and
@@ -163,8 +179,9 @@ typedef struct segremix_stats {
 SEGREMIX_DEF segremix_params segremix_params_default(double S, double D);
 
 /* segremix_work_size: bytes of workspace one call of segremix_step needs for nz layers,
-   or 0 when nz < 1 (or so large that the size would overflow). Any alignment that
-   malloc gives is enough. */
+   or 0 when nz < 1 (or so large that the size would overflow). The workspace must be
+   aligned for double (malloc's alignment is enough); an unaligned one gives
+   SEGREMIX_ERR_WORK. */
 SEGREMIX_DEF size_t segremix_work_size(int nz);
 
 /* segremix_step: advance one column by one host time step dt.
@@ -215,10 +232,240 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 /* ==== exact solutions: declarations ==== */
 #ifndef SEGREMIX_NO_EXACT
+/* The paper's exact solutions, for initialising and checking a column. All of them live on
+   a column of unit depth: z is the height as a fraction of the depth h (0 base, 1 surface),
+   z0 = D/(S h) the remixing length (eq. 3.5) and T = S t / h the time in units of the
+   segregation time h/S. With the paper's S_r, D_r (h = 1): z0 = D_r/S_r, T = S_r t.
+   Every array has index 0 at the base. Every function validates all its input before it
+   writes anything, so on error the output is untouched. All are thread-safe (no state).
+
+   segremix_exact_steady_point: point values of the steady state (3.4), in the logistic
+   form phi_s(z) = 1/(1 + exp((z - c)/z0)) with c = phim + z0 [ln(1 - e^{-phim/z0})
+   - ln(1 - e^{-(1-phim)/z0})] (ERRATA), evaluated so that nothing overflows for any z0.
+     z0    [in]  D/(S h), in [0, +Inf]; 0: the shock at z = phim (phi = 1 below, 0 at and
+                 above), +Inf: phi = phim
+     phim  [in]  column mean in [0,1] (within SEGREMIX_PHI_TOL)
+     n     [in]  number of points, >= 1
+     z     [in]  n heights in [0,1] (fraction of the depth)
+     phi   [out] n values phi_s(z[i])
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE (n < 1), SEGREMIX_ERR_PARAMS
+   (z0 < 0 or NaN), SEGREMIX_ERR_PHI (phim bad), SEGREMIX_ERR_DEPTH (a z outside [0,1]).
+   The exact layer averages are segremix_steady_state. */
+SEGREMIX_DEF int segremix_exact_steady_point(double z0, double phim, int n, const double *z,
+                                             double *phi);
+
+/* Initial states of the paper's time-dependent solutions (section 5). */
+enum {
+    SEGREMIX_EXACT_HOMOGENEOUS = 0, /* phi0 = par = phim everywhere, (5.41); A_n (5.46) */
+    SEGREMIX_EXACT_REVERSE = 1,     /* phi0 = 1 below z = par = z_r, 0 above, (5.49); (5.57) */
+    SEGREMIX_EXACT_NORMAL = 2,      /* phi0 = 0 below z = par = z_r, 1 above, (5.58); (5.63) */
+    SEGREMIX_EXACT_CELLS = 3        /* any piecewise-constant phi0 given as layer averages */
+};
+
+/* A time-dependent exact solution: the Cole-Hopf series (5.35)-(5.40) for z0 > 0, the
+   characteristic (shock and fan) solutions for z0 = 0. Filled by segremix_exact_init or
+   segremix_exact_init_cells; read-only afterwards (one may be shared between threads).
+   The fields are documented for the curious; set them through the init functions only. */
+typedef struct segremix_exact {
+    int kind;           /* SEGREMIX_EXACT_* */
+    double par;         /* phim (HOMOGENEOUS) or z_r (REVERSE, NORMAL); unused for CELLS */
+    double z0;          /* D/(S h) */
+    double phim;        /* depth mean of the initial state (that of the final steady state) */
+    double log_chi1;    /* ln chi0(zeta0) = (1/z0) int_0^1 (1/2 - phi0) dz, eq. (5.20) */
+    double log_scale;   /* K: the Fourier coefficients A_n are used as a_n = A_n e^{-K} */
+    int nterms;         /* CELLS: number of stored a_n; 0 for the closed forms (any n) */
+    const double *coef; /* CELLS: a_1..a_nterms in coef[0..nterms-1] (caller's storage) */
+} segremix_exact;
+
+/* Smallest z0 > 0 accepted for the closed-form initial states. They are evaluated in
+   log-scaled form, by the image (erfc) form of the Dirichlet heat kernel while z0 T <= 0.1
+   and by the Fourier series (5.39)-(5.40) after, so nothing overflows and the residual of
+   Burgers' equation (5.7) stays below 1e-6 down to z0 = 1e-5 (tests/test_exact.c). Below
+   it nothing has been verified and the functions refuse; use z0 = 0 (the D = 0 solution),
+   which is within 3 z0 |ln z0| in L1 of it (measured at T = 0.5: 2.8 z0 for homogeneous
+   and reverse graded starts, 1.1 z0 |ln z0| for normal grading). */
+#define SEGREMIX_EXACT_Z0_MIN 1e-5
+
+/* Smallest z0 accepted by segremix_exact_init_cells, whose coefficients exist only as a
+   Fourier series: its terms are of size max chi0 = e^{K} while the sum, where the profile
+   is steep, may be e^{-1/(2 z0)} times smaller, so rounding grows like e^{1/z0} eps. At
+   z0 = 0.02 the measured error is below 1e-8 for T >= 1e-3 (4e-5 at z0 = 0.01, useless at
+   0.005). */
+#define SEGREMIX_EXACT_CELLS_Z0_MIN 0.02
+
+/* Most Fourier terms one evaluation may use. The series needs about
+   sqrt(40/(pi^2 z0 T)) terms for its 1e-16 truncation target (see segremix_exact_nterms),
+   so this bounds T from below: z0 T >= 4e-9. */
+#define SEGREMIX_EXACT_MAX_TERMS 100000
+
+/* segremix_exact_init: one of the paper's three initial states.
+     s     [out] the solution
+     kind  [in]  SEGREMIX_EXACT_HOMOGENEOUS, _REVERSE or _NORMAL
+     par   [in]  phim in [0,1] (HOMOGENEOUS) or z_r in [0,1] (REVERSE, NORMAL)
+     z0    [in]  D/(S h): 0 (the D = 0 solutions: the three shocks (5.47)-(5.48); the steady
+                 shock z = z_r; the fan and shocks (5.64)-(5.66) with the time ranges of
+                 ERRATA item 4) or in [SEGREMIX_EXACT_Z0_MIN, 1e6] (Cole-Hopf)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_PARAMS (bad kind or z0; z_r outside
+   [0,1]) or SEGREMIX_ERR_PHI (phim outside [0,1]); s is untouched on error. O(1). */
+SEGREMIX_DEF int segremix_exact_init(segremix_exact *s, int kind, double par, double z0);
+
+/* segremix_exact_init_cells: the Cole-Hopf solution from any initial state given as nc layer
+   averages (piecewise constant). chi0 (5.12) is then piecewise exponential and every B_n
+   (5.33) is integrated exactly, cell by cell, with (5.44); A_n = B_n - C_n (5.34).
+     s      [out] the solution (keeps a pointer to coef)
+     z0     [in]  D/(S h) in [SEGREMIX_EXACT_CELLS_Z0_MIN, 1e6]
+     nc     [in]  layers of the initial state, >= 1
+     phi0   [in]  nc layer averages in [0,1] (within SEGREMIX_PHI_TOL), phi0[0] the base
+     nterms [in]  Fourier terms to compute, >= 1 (segremix_exact_nterms(z0, T) tells how
+                  many an evaluation at time T needs)
+     coef   [out] nterms scaled coefficients; must stay alive and unchanged while s is used
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE, SEGREMIX_ERR_PARAMS (z0) or
+   SEGREMIX_ERR_PHI; s and coef untouched on error. Cost O(nc nterms). */
+SEGREMIX_DEF int segremix_exact_init_cells(segremix_exact *s, double z0, int nc,
+                                           const double *phi0, int nterms, double *coef);
+
+/* segremix_exact_nterms: the number N of Fourier terms an evaluation at time T uses: the
+   smallest N whose truncation error, bounded with |a_n| <= 4 by sum_{n>N} 4 (1 + n pi z0)
+   exp(-n^2 pi^2 z0 T), is below 1e-16 of the coefficient scale e^{K - T/(4 z0)} (the same
+   scale as the rounding error). 0 when z0 = 0 or T = +Inf (no series), -1 when more than
+   SEGREMIX_EXACT_MAX_TERMS would be needed (T too small) or the arguments are bad. */
+SEGREMIX_DEF int segremix_exact_nterms(double z0, double T);
+
+/* segremix_exact_point: phi(z, T) at n heights.
+     s    [in]  an initialised solution
+     T    [in]  S t / h >= 0, or +Inf (the steady state with the same mean)
+     n    [in]  number of points, >= 1
+     z    [in]  n heights in [0,1]
+     phi  [out] n values
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE, SEGREMIX_ERR_DEPTH (a z outside
+   [0,1]), SEGREMIX_ERR_DT (T < 0 or NaN, or T > 0 so small that more than
+   SEGREMIX_EXACT_MAX_TERMS terms, or more than a CELLS solution stores, would be needed),
+   SEGREMIX_ERR_PARAMS (s not initialised). T == 0 returns the initial state itself
+   (closed forms; for CELLS only if the stored terms suffice, which they never do exactly).
+   Accuracy (z0 > 0), measured in tests/test_exact.c: the image form and the Fourier series
+   (with A_n from quadrature of the layer data) agree to 3e-13 wherever both are well
+   conditioned (z0 >= 0.05, T from 1e-3 to 3); the residual of Burgers' equation (5.7) and
+   of the no-flux condition (5.9) is at the finite-difference floor (< 1e-5, mostly < 1e-7)
+   for z0 from 0.5 down to 1e-5. On a shock (z0 = 0) the value above it is returned.
+   Cost: about 100 erfc per point (image form, z0 T <= 0.1) or O(N) terms with
+   N = segremix_exact_nterms(z0, T) (Fourier form, at most a few dozen there). */
+SEGREMIX_DEF int segremix_exact_point(const segremix_exact *s, double T, int n, const double *z,
+                                      double *phi);
+
+/* segremix_exact_cells: the exact averages of phi(., T) over nz uniform layers of the unit
+   column: from int_a^b phi dz = (b - a)/2 - z0 ln(omega(b)/omega(a)) (ERRATA) for z0 > 0,
+   from the piecewise-linear primitive for z0 = 0. Their mean equals the initial mean to
+   round-off. Arguments and returns as segremix_exact_point (phi gets nz layer values);
+   T = +Inf gives segremix_steady_state. Cost O(nz N). */
+SEGREMIX_DEF int segremix_exact_cells(const segremix_exact *s, double T, int nz, double *phi);
+
+/* segremix_exact_chute: plug flow in a semi-infinite chute (section 6), the paper's
+   non-dimensional variables (depth 1; S = S_r, D = D_r, downstream speed u0). The column
+   now at x > 0 entered at time t_s = t - x/u0 when x < u0 t, and has then evolved for
+   x/u0; the columns with x >= u0 t were in the chute at t = 0 and have evolved for t. The
+   inflow and the initial fill are both of the given kind, (6.10), and for HOMOGENEOUS the
+   inflow mean may vary as phim(t_s) = par + amp sin(freq t_s), (6.11) (amp = 0.1,
+   freq = 10); amp and freq are ignored for the graded kinds.
+     kind        [in] SEGREMIX_EXACT_HOMOGENEOUS, _REVERSE or _NORMAL
+     par         [in] phim or z_r of the initial fill (and of the inflow when amp = 0)
+     amp, freq   [in] inflow modulation (HOMOGENEOUS only); phim(t_s) must stay in [0,1]
+     S, D        [in] S_r > 0 and D_r >= 0 (D/S = 0 or in [SEGREMIX_EXACT_Z0_MIN, 1e6])
+     u0          [in] plug speed > 0
+     x, t        [in] position >= 0 and time >= 0
+     n, z, phi   [in], [in], [out] as in segremix_exact_point
+   Returns as segremix_exact_init and segremix_exact_point. */
+SEGREMIX_DEF int segremix_exact_chute(int kind, double par, double amp, double freq, double S,
+                                      double D, double u0, double x, double t, int n,
+                                      const double *z, double *phi);
 #endif /* SEGREMIX_NO_EXACT */
 
 /* ==== host helpers: declarations ==== */
 #ifndef SEGREMIX_NO_HOST
+/* What every shallow-flow host writes around segremix_step, so it need not.
+   Conventions as in the core: layer 0 is the base, nz uniform sigma layers,
+   zeta = z/h in [0,1]; velocities are the host's (any consistent units).
+   All return SEGREMIX_OK or a negative SEGREMIX_ERR_* code; on error no
+   output is written. Pure functions of their arguments: thread-safe. */
+
+/* Shapes u(zeta)/ubar of the downslope velocity through the depth. */
+#define SEGREMIX_PROFILE_PLUG    0  /* u = ubar                                  */
+#define SEGREMIX_PROFILE_LINEAR  1  /* u = ubar (alpha + 2(1-alpha) zeta), Gray & Kokelaar (2010) */
+#define SEGREMIX_PROFILE_BAGNOLD 2  /* u = ubar (5/3)(1 - (1-zeta)^(3/2)), no slip                */
+
+/* segremix_profile_layers: layer averages of a velocity-profile shape.
+   [in]  kind   SEGREMIX_PROFILE_PLUG, _LINEAR or _BAGNOLD
+   [in]  alpha  LINEAR only: basal slip u(0)/ubar, in [0,1] (1 = plug,
+                0 = simple shear); ignored by the other kinds
+   [in]  nz     number of layers, >= 1
+   [out] f      nz values: f[k] = average of u/ubar over layer k (exact for
+                each shape), so layer k moves at ubar*f[k]; sum(f)/nz = 1 to
+                round-off, hence sum over layers of (h/nz) ubar f[k] = h ubar.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE (nz < 1) or
+   SEGREMIX_ERR_PARAMS (unknown kind, alpha not in [0,1]). */
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f);
+
+/* segremix_sigma_flux: the sigma-coordinate face flux w that a host's
+   horizontal step implies, in the form segremix_step takes.
+   A host that moves layer k horizontally with volume flux q_k (per unit
+   width: thickness times velocity) changes its thickness at the rate
+   -div[k], div[k] = dq_k/dx (1-D: (q_k(x+dx/2) - q_k(x-dx/2))/dx; 2-D: add
+   the y part). The sigma layers must stay uniform, h_new/nz each, so mass
+   crosses the layer interfaces with the upward volume flux
+       w[0] = 0,  w[k+1] = w[k] + (mean(div) - div[k]),  w[nz] = 0,
+   the discrete form of the flux through the sigma surface zeta,
+   W(zeta) = zeta d(h ubar)/dx - d(h ubar F(zeta))/dx with F = int_0^zeta f:
+   exact at the faces when div comes from exact layer averages f[k]. After a host step of length dt, h_new = h_old -
+   dt*sum_k div[k], and layer k of the host's transported state has the
+   thickness h_old/nz - dt*div[k] = h_new/nz + dt*(w[k+1]-w[k]): exactly the
+   intermediate layers on which segremix_step(..., h_new, dt, phi, w, ...)
+   expects phi (w does not depend on dt).
+   [in]  nz   number of layers, >= 1
+   [in]  div  nz values, horizontal divergence of the layer volume fluxes
+              (length/time: flux per unit width over length), layer 0 = base
+   [out] w    nz+1 face values (length/time), w[0] = w[nz] = 0 exactly.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_W (a non-finite div). Plug flow with a flat surface gives
+   w = 0 (pass NULL to segremix_step instead). */
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
+
+/* segremix_layer_thickness: the intermediate layer thicknesses
+   t[k] = h/nz + dt*(w[k+1]-w[k]) (w[0], w[nz] taken as 0) on which
+   segremix_step reads phi. A conservative host divides its transported
+   small-particle content of layer k by t[k] to get the phi to pass.
+   [in]  nz, h, dt  as for segremix_step (h >= 0, dt >= 0, finite)
+   [in, optional] w nz+1 face fluxes, or NULL (then t[k] = h/nz)
+   [out] t          nz thicknesses (units of h)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
+   some t[k] <= 0 while h > 0: the host's step is too long for its shear). */
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t);
+
+/* segremix_column_flux: depth average of f*phi, (1/nz) sum_k f[k] phi[k].
+   With f from segremix_profile_layers, the depth-integrated downslope flux
+   of small particles is h*ubar*(*fphi); with f = NULL it is the column
+   mean of phi (the small-particle volume per unit area is h*(*fphi)).
+   [in]  nz    number of layers, >= 1
+   [in]  phi   nz concentrations in [0,1], layer 0 = base
+   [in, optional] f  nz profile weights, or NULL for 1 (plug)
+   [out] fphi  the average (dimensionless, times ubar for a velocity)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_PHI (phi not finite or outside [0,1] beyond SEGREMIX_PHI_TOL),
+   SEGREMIX_ERR_PARAMS (non-finite f). */
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi);
+
+/* segremix_column_mean: (1/nz) sum_k phi[k], the depth-averaged small-
+   particle fraction. Same as segremix_column_flux with f = NULL. */
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean);
+
+/* segremix_column_equilibrium: set phi to the steady state of eq. (3.4)
+   that the column relaxes to, keeping its mean: z0 = D/(S h) from p
+   (z0 = +inf when S = 0: uniform). Use it to initialise a settled flow.
+   [in]     p    parameters (S, D used), h >= 0 the depth (units of S, D)
+   [in,out] phi  nz concentrations; untouched when h == 0 or nz == 1
+   Returns SEGREMIX_OK or the codes of segremix_column_mean and
+   segremix_steady_state; SEGREMIX_ERR_PARAMS for bad S, D;
+   SEGREMIX_ERR_DEPTH for h < 0 or not finite. */
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi);
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: declarations ==== */
@@ -283,6 +530,17 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
 #include <string.h>
 #include <stdint.h>
 #include <limits.h>
+#include <float.h>
+
+/* -ffast-math (or -ffinite-math-only / -fassociative-math) would let the compiler delete
+   NaN tests and reassociate the compensated sums that keep the mass to round-off. The
+   input checks use bit patterns and survive, but the mass guarantee does not: refuse,
+   unless the user accepts that with SEGREMIX_ALLOW_FAST_MATH. Only the translation unit
+   holding the implementation matters; the declarations are fine anywhere. */
+#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) && \
+    !defined(SEGREMIX_ALLOW_FAST_MATH)
+#error "segremix: compile the SEGREMIX_IMPLEMENTATION unit without -ffast-math (mass conservation relies on IEEE rounding); define SEGREMIX_ALLOW_FAST_MATH to build anyway"
+#endif
 
 #ifndef SEGREMIX_ASSERT
 #include <assert.h>
@@ -330,6 +588,14 @@ static int segremix__finite(double x)
     return ((u >> 52) & 0x7ffu) != 0x7ffu;
 }
 
+/* NaN test on the bit pattern, for the same reason (+Inf is a valid relax_after). */
+static int segremix__isnan(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7ffu) == 0x7ffu && (u << 12) != 0;
+}
+
 static double segremix__min(double a, double b) { return a < b ? a : b; }
 static double segremix__max(double a, double b) { return a > b ? a : b; }
 
@@ -345,8 +611,14 @@ SEGREMIX_DEF segremix_params segremix_params_default(double S, double D)
     return p;
 }
 
-/* Workspace: four arrays of nz+1 doubles (pivots, face fluxes, scratch, second stage). */
-#define SEGREMIX__NARR 4
+/* Workspace: arrays of nz+1 doubles: three for the call (values, two face lists) and
+   SEGREMIX__NINNER for the sub-steps (pivots and fluxes; order 2 needs its stages). */
+#ifdef SEGREMIX_NO_ORDER2
+#define SEGREMIX__NINNER 2
+#else
+#define SEGREMIX__NINNER 8
+#endif
+#define SEGREMIX__NARR (3 + SEGREMIX__NINNER)
 
 SEGREMIX_DEF size_t segremix_work_size(int nz)
 {
@@ -368,7 +640,7 @@ SEGREMIX_DEF const char *segremix_result_string(int code)
     case SEGREMIX_ERR_PARAMS: return "a parameter (S, D, order, max_substeps, courant, relax_after) is out of range";
     case SEGREMIX_ERR_PHI: return "phi holds NaN or Inf, or lies outside [0,1] by more than SEGREMIX_PHI_TOL";
     case SEGREMIX_ERR_W: return "w holds NaN or Inf, or makes an intermediate layer thickness <= 0";
-    case SEGREMIX_ERR_WORK: return "the workspace is smaller than segremix_work_size(nz)";
+    case SEGREMIX_ERR_WORK: return "the workspace is smaller than segremix_work_size(nz) or not aligned for double";
     case SEGREMIX_ERR_ALIAS: return "phi, w and work must not overlap";
     default: return "unknown result code";
     }
@@ -484,7 +756,7 @@ SEGREMIX_DEF int segremix_steady_state(int nz, double z0, double phim, double *p
 {
     if (!phi) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
-    if (z0 != z0 || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
+    if (segremix__isnan(z0) || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(phim) || phim < -SEGREMIX_PHI_TOL || phim > 1.0 + SEGREMIX_PHI_TOL)
         return SEGREMIX_ERR_PHI;
     segremix__steady(nz, z0, segremix__min(1.0, segremix__max(0.0, phim)), phi);
@@ -509,14 +781,21 @@ static double segremix__godunov(double a, double b)
 static void segremix__seg1(int nz, double c, double *phi)
 {
     int k;
-    double a = phi[0], fb = 0.0;
+    double a = phi[0], fb = 0.0, carry = 0.0;
     for (k = 1; k < nz; k++) {
         double b = phi[k], f = segremix__godunov(a, b);
-        phi[k - 1] = a - c * (f - fb);
+        double u = carry - c * (f - fb), s = a + u, bv = s - a;
+        /* the part of the update that the rounding of a + u dropped (TwoSum), handed to
+           the next layer: near phi = 1 the updates are below half an ulp of phi, and
+           dropping them loses mass steadily (one ulp per step in a pure layer). */
+        carry = (a - (s - bv)) + (u - bv);
+        /* no subnormals: a tail that has decayed below DBL_MIN is 0 (mass < 1e-307) */
+        phi[k - 1] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
         fb = f;
         a = b;
     }
-    phi[nz - 1] = a - c * (0.0 - fb);
+    a = a + (c * fb + carry);
+    phi[nz - 1] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
 }
 
 /* The flux-form backward-Euler diffusion step for r = D tau/dz^2: unknowns
@@ -655,37 +934,37 @@ static void segremix__bound(int nz, double *phi)
     if (segremix__outside(nz, phi, 1)) segremix__bound_carry(nz, phi, 1);
 }
 
-/* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
-   nz dz at the impermeable ends. */
-static double segremix__iface(int nz, double dz, double dt, const double *w, int j)
-{
-    return j <= 0 ? 0.0 : j >= nz ? (double)nz * dz : (double)j * dz + dt * w[j];
-}
-
-/* Conservative remap from the intermediate layers onto the uniform layers, exact for
-   piecewise-constant data: new phi_k = phi*_k + (1/dz) sum over the other intermediate
-   layers i that overlap layer k of overlap * (phi*_i - phi*_k). Written as deviations so
-   that a uniform column stays uniform bit for bit. The two partitions of [0, h] overlap
-   in at most 2 nz - 1 pairs, so this is O(nz) for any w. */
-static void segremix__remap(int nz, double dz, double dt, const double *w, double *phi,
-                            double *out)
+/* Conservative remap of piecewise-constant data from na layers with faces fa[0..na]
+   and values va onto nb uniform layers of thickness db (faces k db, fa[na] = nb db).
+   Exact layer averages, written as deviations from the value of largest overlap (a
+   choice that mirrors under z -> h - z, so the symmetry holds to round-off), so that
+   uniform data come out uniform bit for bit. The partitions overlap in at most
+   na + nb - 1 pieces: O(na + nb). */
+static void segremix__remap(int na, const double *fa, const double *va, int nb, double db,
+                            double *vb)
 {
     int k, i = 0;
-    for (k = 0; k < nz; k++) {
-        double lo = (double)k * dz, hi = (double)(k + 1) * dz, acc = 0.0;
-        int j;
-        while (i < nz - 1 && segremix__iface(nz, dz, dt, w, i + 1) <= lo) i++;
-        for (j = i; j < nz; j++) {
-            double zb = segremix__iface(nz, dz, dt, w, j), zt, ov;
-            if (zb >= hi) break;
-            if (j == k) continue;
-            zt = segremix__iface(nz, dz, dt, w, j + 1);
-            ov = segremix__min(zt, hi) - segremix__max(zb, lo);
-            if (ov > 0.0) acc += ov * (phi[j] - phi[k]);
+    for (k = 0; k < nb; k++) {
+        double lo = (double)k * db, hi = (double)(k + 1) * db, best = -1.0, ref, acc = 0.0;
+        int j, jm = i;
+        while (i < na - 1 && fa[i + 1] <= lo) i++;
+        for (j = i; j < na && fa[j] < hi; j++) {
+            double ov = segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo);
+            if (ov > best) { best = ov; jm = j; }
         }
-        out[k] = phi[k] + acc / dz;
+        ref = va[jm];
+        for (j = i; j < na && fa[j] < hi; j++)
+            if (j != jm) acc += (segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo)) * (va[j] - ref);
+        vb[k] = ref + acc / db;
     }
-    memcpy(phi, out, (size_t)nz * sizeof(double));
+}
+
+/* Faces k (h/n) of n uniform layers of [0, h]. */
+static void segremix__faces(int n, double h, double *f)
+{
+    int k;
+    double d = h / (double)n;
+    for (k = 0; k <= n; k++) f[k] = (double)k * d;
 }
 
 /* Nonzero when any of n values at stride s is NaN, Inf or outside [0,1] by more than
@@ -719,8 +998,13 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     if (nz < 1) return SEGREMIX_ERR_SIZE;
     if (!segremix__finite(p->S) || p->S < 0.0 || !segremix__finite(p->D) || p->D < 0.0)
         return SEGREMIX_ERR_PARAMS;
+#ifdef SEGREMIX_NO_ORDER2
     if (p->order != 1) return SEGREMIX_ERR_PARAMS;
-    if (p->max_substeps < 1 || !(p->courant > 0.0 && p->courant <= 1.0) ||
+#else
+    if (p->order != 1 && p->order != 2) return SEGREMIX_ERR_PARAMS;
+#endif
+    if (p->max_substeps < 1 || !segremix__finite(p->courant) ||
+        !(p->courant > 0.0 && p->courant <= 1.0) || segremix__isnan(p->relax_after) ||
         !(p->relax_after > 0.0))
         return SEGREMIX_ERR_PARAMS;
     if (!segremix__finite(h) || h < 0.0) return SEGREMIX_ERR_DEPTH;
@@ -729,6 +1013,8 @@ static int segremix__check(const segremix_params *p, int nz, double h, double dt
     nw = ((size_t)nz + 1) * sizeof(double);
     nwork = segremix_work_size(nz);
     if (nwork == 0) return SEGREMIX_ERR_SIZE;
+    /* the workspace is used as doubles: an unaligned one is refused, not misused */
+    if ((uintptr_t)work % sizeof(double) != 0) return SEGREMIX_ERR_WORK;
     if (segremix__overlap(phi, nphi, work, nwork) || segremix__overlap(w, nw, work, nwork) ||
         segremix__overlap(phi, nphi, w, nw))
         return SEGREMIX_ERR_ALIAS;
@@ -774,59 +1060,95 @@ static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
     memcpy(phi, tmp, (size_t)nz * sizeof(double));
 }
 
+#ifndef SEGREMIX_NO_ORDER2
+static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws);
+#endif
+
+/* nsub sub-steps of the chosen order on n uniform layers; c = S tau/dz, r = D tau/dz^2.
+   ws: SEGREMIX__NINNER arrays of n+1 doubles. */
+static void segremix__substeps(int order, int n, double c, double r, int nsub, double *phi,
+                               double *ws)
+{
+    int s;
+#ifndef SEGREMIX_NO_ORDER2
+    if (order == 2) {
+        segremix__order2(n, c, r, nsub, phi, ws);
+        return;
+    }
+#else
+    (void)order;
+#endif
+    if (r > 0.0) segremix__be_pivots(n, r, ws);
+    for (s = 0; s < nsub; s++) {
+        if (c > 0.0) segremix__seg1(n, c, phi);
+        if (r > 0.0) segremix__be_solve(n, ws, phi, ws + (n + 1));
+    }
+}
+
 static void segremix__advance(const segremix_params *p, int nz, double h, double dt,
                               double *phi, const double *w, double *ws, segremix_stats *st)
 {
-    int k, nsub = 0;
+    int k, nsub;
     double dz = h / (double)nz;
-    double *inv = ws, *q = ws + (nz + 1), *tmp = ws + 2 * (nz + 1);
+    double cour = p->order == 2 ? 0.5 * p->courant : p->courant, need, m;
+    /* outer arrays: values and two face lists; the sub-steps get the rest */
+    double *vals = ws, *fa = ws + (nz + 1), *fb = ws + 2 * (nz + 1), *inner = ws + 3 * (nz + 1);
     st->substeps = 0;
     st->regime = SEGREMIX_REGIME_EXPLICIT;
-    st->relax = 1.0;
+    st->coarsen = 1;
     if (segremix__outside(nz, phi, 1)) segremix__clip(nz, phi); /* usually nothing to bound */
     if (h == 0.0 || dt == 0.0 || nz == 1) return;
-    if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
-    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
-    if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {
-        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
-        st->relax = 0.0;
-        segremix__equilibrium(nz, p->D / (p->S * h), phi, tmp);
-        segremix__bound(nz, phi);
+    if (!(dz > 0.0)) {
+        /* h/nz underflows (h below nz times the smallest double): the layers have no
+           thickness to tell apart, so the column is mixed to its mean */
+        double mean = segremix__min(1.0, segremix__max(0.0, segremix__sum(nz, phi) / (double)nz));
+        for (k = 0; k < nz; k++) phi[k] = mean;
         return;
     }
-    {
-        double cour = p->order == 2 ? 0.5 * p->courant : p->courant;
-        double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
-        double tau, rest = 0.0;
-        if (need < 1.0) need = 1.0;
-        if (need <= (double)p->max_substeps) {
-            nsub = (int)need;
-            tau = dt / (double)nsub;
-        } else {
-            nsub = p->max_substeps;
-            tau = cour * dz / p->S;
-            rest = dt - (double)nsub * tau;
-        }
+    if (w) {
+        for (k = 0; k < nz; k++) fa[k] = (double)k * dz + (k ? dt * w[k] : 0.0);
+        fa[nz] = (double)nz * dz;
+        segremix__remap(nz, fa, phi, nz, dz, vals);
+        memcpy(phi, vals, (size_t)nz * sizeof(double));
+    }
+    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
+    need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
+    if (need < 1.0) need = 1.0;
+    m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    if (m > 0.5 * (double)nz) {
+        /* even two layers would need more than max_substeps at this Courant number: let
+           it rise to the scheme's stability limit before giving up to the steady state */
+        cour = p->order == 2 ? 0.5 : 1.0;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
+        m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    }
+    if ((p->S > 0.0 && p->S * dt / h >= p->relax_after) || m > 0.5 * (double)nz) {
+        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
+        st->coarsen = nz;
+        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, vals);
+    } else if (m == 1.0) {
+        double tau = dt / need;
+        nsub = (int)need;
         st->substeps = p->S > 0.0 ? nsub : 0;
-        {
-            double c = p->S * tau / dz, r = p->D * tau / (dz * dz);
-            int n;
-            if (r > 0.0) segremix__be_pivots(nz, r, inv);
-            for (n = 0; n < nsub; n++) {
-                if (c > 0.0) segremix__seg1(nz, c, phi);
-                if (r > 0.0) segremix__be_solve(nz, inv, phi, q);
-            }
-        }
-        if (rest > 0.0) {
-            double theta = SEGREMIX_EXP(-(SEGREMIX__PI * p->S / h +
-                                          SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h)) * rest);
-            double *eq = ws + 3 * (nz + 1);
-            memcpy(eq, phi, (size_t)nz * sizeof(double));
-            segremix__equilibrium(nz, p->D / (p->S * h), eq, tmp);
-            for (k = 0; k < nz; k++) phi[k] = eq[k] + theta * (phi[k] - eq[k]);
-            st->regime = SEGREMIX_REGIME_RELAXED;
-            st->relax = theta;
-        }
+        segremix__substeps(p->order, nz, p->S * tau / dz, p->D * tau / dz / dz, nsub, phi, inner);
+    } else {
+        /* Too stiff for max_substeps on this grid: the same scheme on nc = nz/m layers,
+           where max_substeps are enough, between exact conservative remaps. Bounded,
+           conservative, no new extrema beyond the scheme's own; only resolution is lost. */
+        int nc = nz / (int)m;
+        double dzc = h / (double)nc, tau;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
+        if (need < 1.0) need = 1.0;
+        nsub = (int)need;
+        tau = dt / need;
+        segremix__faces(nz, h, fa);
+        segremix__faces(nc, h, fb);
+        segremix__remap(nz, fa, phi, nc, dzc, vals);
+        segremix__substeps(p->order, nc, p->S * tau / dzc, p->D * tau / dzc / dzc, nsub, vals, inner);
+        segremix__remap(nc, fb, vals, nz, dz, phi);
+        st->regime = SEGREMIX_REGIME_COARSE;
+        st->substeps = nsub;
+        st->coarsen = (int)m;
     }
     segremix__bound(nz, phi);
 }
@@ -854,12 +1176,819 @@ SEGREMIX_DEF int segremix_step(const segremix_params *p, int nz, double h, doubl
     return SEGREMIX_OK;
 }
 
+/* ==== order 2: MUSCL-Godunov reconstruction, Heun or IMEX ARS(2,2,2) ==== */
+#ifndef SEGREMIX_NO_ORDER2
+
+/* Monotonized-central limited slope from the two one-sided differences (odd, symmetric). */
+static double segremix__mc(double a, double b)
+{
+    double m;
+    if (a * b <= 0.0) return 0.0;
+    m = segremix__min(2.0 * SEGREMIX_FABS(a), segremix__min(2.0 * SEGREMIX_FABS(b), 0.5 * SEGREMIX_FABS(a + b)));
+    return a > 0.0 ? m : -m;
+}
+
+/* out = in - c (G_{k+1} - G_k): one forward-Euler step of the Godunov flux evaluated at
+   limited linear reconstructions. The reconstructed face values stay within the
+   neighbours' range, so for c <= 1/2 the step is bounded (a convex combination of two
+   monotone first-order steps on the face values, Zhang & Shu). End layers are flat. */
+static void segremix__muscl(int nz, double c, const double *in, double *out)
+{
+    int k;
+    double gb = 0.0, sl = 0.0;
+    for (k = 1; k < nz; k++) {
+        double sr = k < nz - 1 ? segremix__mc(in[k] - in[k - 1], in[k + 1] - in[k]) : 0.0;
+        double g = segremix__godunov(in[k - 1] + 0.5 * sl, in[k] - 0.5 * sr);
+        out[k - 1] = in[k - 1] - c * (g - gb);
+        gb = g;
+        sl = sr;
+    }
+    out[nz - 1] = in[nz - 1] + c * gb;
+}
+
+/* Heun's method (SSP-RK2) on segremix__muscl: a convex combination of bounded steps. */
+static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2)
+{
+    int k;
+    segremix__muscl(nz, c, phi, t1);
+    segremix__muscl(nz, c, t1, t2);
+    for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
+}
+
+/* out = flux-form explicit diffusion increment r (x_{k+1} - 2 x_k + x_{k-1}), Neumann ends. */
+static void segremix__diff_incr(int nz, double r, const double *x, double *out)
+{
+    int k;
+    double qb = 0.0;
+    for (k = 0; k < nz - 1; k++) {
+        double qt = r * (x[k + 1] - x[k]);
+        out[k] = qt - qb;
+        qb = qt;
+    }
+    out[nz - 1] = -qb;
+}
+
+/* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
+   explicit MUSCL-Godunov segregation, implicit L-stable diffusion, second order, unsplit,
+   and a steady state of the full discrete operator is a fixed point (no splitting error
+   at steady state). gamma = 1 - 1/sqrt 2, delta = 1 - 1/(2 gamma):
+       U2 = u + gamma E(u) + gamma tau B(U2)
+       u' = u + delta E(u) + (1-delta) E(U2) + (1-gamma) tau B(U2) + gamma tau B(u')
+   E the explicit segregation increment (c = S tau/dz), B the diffusion. Both implicit
+   stages use the same pivots (inv, for gamma r). Every stage is in flux form, so mass is
+   conserved; pure phases stay pure. Where u' leaves [0,1] (delta < 0 makes the
+   explicit combination non-convex at sharp fronts), the sub-step is redone at first order
+   (Godunov + backward Euler, pivots inv_be built on first use). */
+static void segremix__ars222(int nz, double c, double r, double *u, const double *inv,
+                             double *inv_be, int *have_be, double *ws)
+{
+    const double gam = 1.0 - 0.70710678118654752, del = 1.0 - 1.0 / (2.0 * gam);
+    double *q = ws, *save = ws + (nz + 1), *a0 = ws + 2 * (nz + 1), *u2 = ws + 3 * (nz + 1);
+    double *a2 = ws + 4 * (nz + 1), *b2 = ws + 5 * (nz + 1);
+    int k, ok = 1;
+    memcpy(save, u, (size_t)nz * sizeof(double));
+    segremix__muscl(nz, c, save, a0);
+    for (k = 0; k < nz; k++) a0[k] -= save[k];
+    for (k = 0; k < nz; k++) u2[k] = save[k] + gam * a0[k];
+    segremix__be_solve(nz, inv, u2, q);
+    segremix__muscl(nz, c, u2, a2);
+    for (k = 0; k < nz; k++) a2[k] -= u2[k];
+    segremix__diff_incr(nz, r, u2, b2);
+    for (k = 0; k < nz; k++)
+        u[k] = save[k] + del * a0[k] + (1.0 - del) * a2[k] + (1.0 - gam) * b2[k];
+    segremix__be_solve(nz, inv, u, q);
+    for (k = 0; k < nz; k++)
+        if (!(u[k] >= -1e-14 && u[k] <= 1.0 + 1e-14)) ok = 0;
+    if (!ok) {
+        if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
+        memcpy(u, save, (size_t)nz * sizeof(double));
+        segremix__seg1(nz, c, u);
+        segremix__be_solve(nz, inv_be, u, q);
+    }
+}
+
+/* nsub second-order sub-steps, c = S tau/dz <= 1/2, r = D tau/dz^2: Heun when D == 0,
+   ARS(2,2,2) otherwise. */
+static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws)
+{
+    const double gam = 1.0 - 0.70710678118654752;
+    double *inv = ws, *inv_be = ws + (nz + 1), *rest = ws + 2 * (nz + 1);
+    int n, have_be = 0;
+    if (r <= 0.0) {
+        for (n = 0; n < nsub; n++) segremix__seg2(nz, c, phi, rest, rest + (nz + 1));
+        return;
+    }
+    segremix__be_pivots(nz, gam * r, inv);
+    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, phi, inv, inv_be, &have_be, rest);
+}
+#endif /* SEGREMIX_NO_ORDER2 */
+
 /* ==== exact solutions: implementation ==== */
 #ifndef SEGREMIX_NO_EXACT
+#if !defined(SEGREMIX_SIN) || !defined(SEGREMIX_ERFC)
+#include <math.h>
+#endif
+#ifndef SEGREMIX_SIN
+#define SEGREMIX_SIN(x) sin(x)
+#endif
+#ifndef SEGREMIX_ERFC
+#define SEGREMIX_ERFC(x) erfc(x)
+#endif
+
+/* Rounding of the closed forms is harmless; the series target is relative to its scale. */
+#define SEGREMIX__X_TOL 1e-16
+#define SEGREMIX__X_AMAX 4.0
+
+static int segremix__x_zok(int n, const double *z)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!segremix__finite(z[i]) || z[i] < 0.0 || z[i] > 1.0) return 0;
+    return 1;
+}
+
+/* Logistic value 1/(1+e^u) without overflow. */
+static double segremix__x_logistic(double u)
+{
+    if (u > 0.0) { double e = SEGREMIX_EXP(-u); return e / (1.0 + e); }
+    return 1.0 / (1.0 + SEGREMIX_EXP(u));
+}
+
+/* Point value of the steady state, arguments already checked and clamped. */
+static double segremix__x_steady(double z0, double phim, double z)
+{
+    double a, b;
+    if (phim <= 0.0) return 0.0;
+    if (phim >= 1.0) return 1.0;
+    if (z0 <= 0.0) return z < phim ? 1.0 : 0.0;
+    if (!segremix__finite(z0) || z0 > 1e15) return phim;
+    /* u = (z - c)/z0 = (z - phim)/z0 - ln(1 - e^-a) + ln(1 - e^-b), a = phim/z0, b = (1-phim)/z0 */
+    a = phim / z0;
+    b = (1.0 - phim) / z0;
+    return segremix__x_logistic((z - phim) / z0 - segremix__log1mexp(a) + segremix__log1mexp(b));
+}
+
+SEGREMIX_DEF int segremix_exact_steady_point(double z0, double phim, int n, const double *z,
+                                             double *phi)
+{
+    int i;
+    if (!z || !phi) return SEGREMIX_ERR_NULL;
+    if (n < 1) return SEGREMIX_ERR_SIZE;
+    if (z0 != z0 || z0 < 0.0) return SEGREMIX_ERR_PARAMS;
+    if (!segremix__finite(phim) || phim < -SEGREMIX_PHI_TOL || phim > 1.0 + SEGREMIX_PHI_TOL)
+        return SEGREMIX_ERR_PHI;
+    if (!segremix__x_zok(n, z)) return SEGREMIX_ERR_DEPTH;
+    phim = segremix__min(1.0, segremix__max(0.0, phim));
+    for (i = 0; i < n; i++) phi[i] = segremix__x_steady(z0, phim, z[i]);
+    return SEGREMIX_OK;
+}
+
+/* ---- D = 0: shocks and fans (z0 = 0) ---- */
+
+/* Integral over [a,b] of the constant c restricted to [lo,hi]. */
+static double segremix__x_piece(double a, double b, double lo, double hi, double c)
+{
+    double l = segremix__max(a, lo), u = segremix__min(b, hi);
+    return u > l ? c * (u - l) : 0.0;
+}
+
+/* Integral over [a,b] of the fan (1 + (z - zr)/T)/2 restricted to [lo,hi]. */
+static double segremix__x_fan(double a, double b, double lo, double hi, double zr, double T)
+{
+    double l = segremix__max(a, lo), u = segremix__min(b, hi);
+    if (u <= l) return 0.0;
+    return 0.5 * (u - l) * (1.0 + (0.5 * (u + l) - zr) / T);
+}
+
+/* int_a^b phi(z, T) dz for D = 0; the point value is the limit b -> a from above. */
+static double segremix__x_shock_int(int kind, double par, double T, double a, double b)
+{
+    if (kind == SEGREMIX_EXACT_HOMOGENEOUS) {
+        if (T >= 1.0) return segremix__x_piece(a, b, 0.0, par, 1.0);
+        {   /* (5.47)-(5.48): fines below z1 = phim T, coarse above z2 = 1 - (1-phim) T */
+            double z1 = par * T, z2 = 1.0 - (1.0 - par) * T;
+            return segremix__x_piece(a, b, 0.0, z1, 1.0) + segremix__x_piece(a, b, z1, z2, par);
+        }
+    }
+    if (kind == SEGREMIX_EXACT_REVERSE) return segremix__x_piece(a, b, 0.0, par, 1.0);
+    {   /* NORMAL, (5.64)-(5.66) with the time ranges of ERRATA item 4 */
+        double zr = par, tp, lo, hi, r = 0.0;
+        double sq = SEGREMIX_SQRT(zr) + SEGREMIX_SQRT(1.0 - zr);
+        tp = sq * sq;
+        if (T >= tp || zr <= 0.0 || zr >= 1.0) return segremix__x_piece(a, b, 0.0, 1.0 - zr, 1.0);
+        if (T <= 0.0) return segremix__x_piece(a, b, zr, 1.0, 1.0);
+        if (T <= zr) {
+            lo = zr - T;                      /* coarse 0 < z < zr - T: nothing to add */
+        } else {
+            lo = zr + T - 2.0 * SEGREMIX_SQRT(zr * T);        /* shock z1, fines below */
+            r += segremix__x_piece(a, b, 0.0, lo, 1.0);
+        }
+        if (T <= 1.0 - zr) {
+            hi = zr + T;                      /* fines zr + T < z < 1 */
+            r += segremix__x_piece(a, b, hi, 1.0, 1.0);
+        } else {
+            hi = zr - T + 2.0 * SEGREMIX_SQRT((1.0 - zr) * T); /* shock z2, coarse above */
+        }
+        return r + segremix__x_fan(a, b, lo, hi, zr, T);
+    }
+}
+
+static double segremix__x_shock_point(int kind, double par, double T, double z)
+{
+    if (kind == SEGREMIX_EXACT_HOMOGENEOUS) {
+        if (T >= 1.0) return z < par ? 1.0 : 0.0;
+        if (z < par * T) return 1.0;
+        return z < 1.0 - (1.0 - par) * T ? par : 0.0;
+    }
+    if (kind == SEGREMIX_EXACT_REVERSE) return z < par ? 1.0 : 0.0;
+    {
+        double zr = par, sq = SEGREMIX_SQRT(zr) + SEGREMIX_SQRT(1.0 - zr), lo, hi;
+        if (T >= sq * sq || zr <= 0.0 || zr >= 1.0) return z < 1.0 - zr ? 1.0 : 0.0;
+        if (T <= 0.0) return z < zr ? 0.0 : 1.0;
+        if (T <= zr) {
+            lo = zr - T;
+            if (z < lo) return 0.0;
+        } else {
+            lo = zr + T - 2.0 * SEGREMIX_SQRT(zr * T);
+            if (z < lo) return 1.0;
+        }
+        if (T <= 1.0 - zr) {
+            hi = zr + T;
+            if (z >= hi) return 1.0;
+        } else {
+            hi = zr - T + 2.0 * SEGREMIX_SQRT((1.0 - zr) * T);
+            if (z >= hi) return 0.0;
+        }
+        return segremix__min(1.0, segremix__max(0.0, 0.5 * (1.0 + (z - zr) / T)));
+    }
+}
+
+/* ---- Cole-Hopf (z0 > 0) ---- */
+
+/* Scaled Fourier coefficient a_n = A_n e^{-K}. */
+static double segremix__x_coef(const segremix_exact *s, int n)
+{
+    double z0 = s->z0, k = (double)n * SEGREMIX__PI * z0; /* n pi / zeta0 */
+    switch (s->kind) {
+    case SEGREMIX_EXACT_HOMOGENEOUS: {
+        /* (5.46) multiplied through by z0^4 so that nothing overflows */
+        double psi = 2.0 * s->par - 1.0;
+        double sgn = (n & 1) ? -1.0 : 1.0;
+        return 8.0 * k * z0 * (1.0 - psi * psi) / ((psi * psi + 4.0 * k * k) * (1.0 + 4.0 * k * k)) *
+               (SEGREMIX_EXP(-s->log_scale) - sgn * SEGREMIX_EXP(s->log_chi1 - s->log_scale));
+    }
+    case SEGREMIX_EXACT_REVERSE: /* (5.57), K = -zeta_r/2 */
+        return -8.0 * z0 / (1.0 + 4.0 * k * k) * SEGREMIX_SIN((double)n * SEGREMIX__PI * s->par);
+    case SEGREMIX_EXACT_NORMAL: /* (5.63), K = +zeta_r/2 */
+        return 8.0 * z0 / (1.0 + 4.0 * k * k) * SEGREMIX_SIN((double)n * SEGREMIX__PI * s->par);
+    default:
+        return n <= s->nterms ? s->coef[n - 1] : 0.0;
+    }
+}
+
+SEGREMIX_DEF int segremix_exact_nterms(double z0, double T)
+{
+    double beta, nn;
+    int N;
+    if (z0 != z0 || z0 < 0.0 || T != T || T < 0.0) return -1;
+    if (z0 == 0.0 || !segremix__finite(T)) return 0;
+    beta = SEGREMIX__PI * SEGREMIX__PI * z0 * T;
+    if (!(beta > 0.0)) return -1;
+    /* first guess from the leading term, then walk up until the tail bound holds */
+    nn = SEGREMIX_SQRT(40.0 / beta);
+    if (nn > (double)SEGREMIX_EXACT_MAX_TERMS) return -1;
+    N = (int)nn;
+    if (N > 1) N -= 1;
+    for (;;) {
+        double m = (double)(N + 1);
+        double first = SEGREMIX__X_AMAX * (1.0 + m * SEGREMIX__PI * z0) * SEGREMIX_EXP(-m * m * beta);
+        double q = SEGREMIX_EXP(-(2.0 * m + 1.0) * beta) * (1.0 + 1.0 / m);
+        if (q < 1.0 && first / (1.0 - q) <= SEGREMIX__X_TOL) return N;
+        N++;
+        if (N > SEGREMIX_EXACT_MAX_TERMS) return -1;
+    }
+}
+
+/* omega and omega' (d/dzeta) at z as omega = e^E w, omega' = e^E wd; N series terms. */
+static void segremix__x_omega(const segremix_exact *s, double T, int N, double z, double *E,
+                              double *w, double *wd)
+{
+    double z0 = s->z0, L0 = s->log_chi1;
+    double zeta = z / z0, zeta0 = 1.0 / z0;
+    double p = L0 + (z - 1.0) / (2.0 * z0), q = -z / (2.0 * z0), M = segremix__max(p, q);
+    double d0 = -SEGREMIX_EXPM1(-zeta0);
+    double ep = SEGREMIX_EXP(p - M), eq = SEGREMIX_EXP(q - M);
+    double e1 = SEGREMIX_EXP(-zeta), e2 = SEGREMIX_EXP(-(zeta0 - zeta));
+    /* (5.37)-(5.38) with e^{zeta0/2} and e^{M} factored out of every term */
+    double ws = (ep * (-SEGREMIX_EXPM1(-zeta)) + eq * (-SEGREMIX_EXPM1(-(zeta0 - zeta)))) / d0;
+    double wsd = 0.5 * (ep * (1.0 + e1) - eq * (1.0 + e2)) / d0;
+    double wt = 0.0, wtd = 0.0, Kt, EE;
+    if (N > 0) {
+        /* (5.39)-(5.40): sum of a_n g_n sin(n pi z), g_n = exp(-n^2 beta), by rotation and
+           ratio recurrences, re-anchored every 32 terms to keep the rounding at O(32 eps) */
+        double beta = SEGREMIX__PI * SEGREMIX__PI * z0 * T, th = SEGREMIX__PI * z;
+        double c1 = SEGREMIX_COS(th), s1 = SEGREMIX_SIN(th);
+        double sn = 0.0, cn = 1.0, g = 1.0, r = SEGREMIX_EXP(-beta), r2 = r * r;
+        int n;
+        for (n = 1; n <= N; n++) {
+            double a, t;
+            if ((n & 31) == 1) {
+                double dn = (double)n;
+                sn = SEGREMIX_SIN(dn * th);
+                cn = SEGREMIX_COS(dn * th);
+                g = SEGREMIX_EXP(-dn * dn * beta);
+                r = SEGREMIX_EXP(-(2.0 * dn + 1.0) * beta);
+            } else {
+                t = sn * c1 + cn * s1;
+                cn = cn * c1 - sn * s1;
+                sn = t;
+                g *= r;
+                r *= r2;
+            }
+            if (g == 0.0) break;
+            a = segremix__x_coef(s, n) * g;
+            wt += a * sn;
+            wtd += a * cn * ((double)n * SEGREMIX__PI * z0);
+        }
+    }
+    Kt = s->log_scale - T / (4.0 * z0);
+    EE = N > 0 ? segremix__max(M, Kt) : M;
+    {
+        double fs = SEGREMIX_EXP(M - EE), ft = N > 0 ? SEGREMIX_EXP(Kt - EE) : 0.0;
+        *E = EE;
+        *w = fs * ws + ft * wt;
+        *wd = fs * wsd + ft * wtd;
+    }
+}
+
+/* ln erfc(x) for any x, without underflow: libm below 5, the continued fraction
+   erfc(x) = e^{-x^2}/sqrt(pi) / (x + (1/2)/(x + 1/(x + (3/2)/(x + ...)))) above. */
+static double segremix__x_lerfc(double x)
+{
+    if (x < 5.0) return SEGREMIX_LOG(SEGREMIX_ERFC(x));
+    {
+        double f = x;
+        int k;
+        for (k = 60; k >= 1; k--) f = x + 0.5 * (double)k / f;
+        return -x * x - SEGREMIX_LOG(f) - 0.5723649429247001; /* ln sqrt(pi) */
+    }
+}
+
+/* ln(erfc(A) - erfc(B)) for A < B; -1e300 if A >= B. */
+static double segremix__x_lerfcdiff(double A, double B)
+{
+    if (!(A < B)) return -1e300;
+    if (A >= 0.0) {
+        double la = segremix__x_lerfc(A), lb = segremix__x_lerfc(B);
+        return la + segremix__log1mexp(la - lb);
+    }
+    if (B <= 0.0) return segremix__x_lerfcdiff(-B, -A);
+    /* erf(B) + erf(-A), both positive */
+    return SEGREMIX_LOG(2.0 - SEGREMIX_ERFC(-A) - SEGREMIX_ERFC(B));
+}
+
+/* One exponential piece sigma e^{l + g zeta} of the initial Dirichlet data on [a,b]. */
+typedef struct segremix__x_piece_t { double a, b, g, l, sgn; } segremix__x_piece_t;
+
+#define SEGREMIX__X_IMAX 8   /* image pairs on each side at most */
+#define SEGREMIX__X_NPIECE 6
+#define SEGREMIX__X_NTERM (2 * SEGREMIX__X_NPIECE * (2 * SEGREMIX__X_IMAX + 1))
+
+/* Signed sum of e^{x_i} (sign s_i) as e^{M} * value. */
+static double segremix__x_lsum(int n, const double *x, const double *sg, double *M)
+{
+    int i;
+    double m = -1e300, v = 0.0;
+    for (i = 0; i < n; i++) m = segremix__max(m, x[i]);
+    for (i = 0; i < n; i++) v += sg[i] * SEGREMIX_EXP(x[i] - m);
+    *M = m;
+    return v;
+}
+
+/* Pieces of omega_tau(., 0) = chi0 - omega_s for a closed-form kind; returns their number. */
+static int segremix__x_pieces(const segremix_exact *s, segremix__x_piece_t *pc)
+{
+    double z0 = s->z0, L = 1.0 / z0, L1 = s->log_chi1, lr = s->par / z0;
+    double ld0 = segremix__log1mexp(L); /* ln(1 - e^{-L}) */
+    int n = 0;
+    if (s->kind == SEGREMIX_EXACT_HOMOGENEOUS) {
+        pc[n].a = 0.0; pc[n].b = L; pc[n].g = 0.5 - s->par; pc[n].l = 0.0; pc[n].sgn = 1.0; n++;
+    } else {
+        double g = s->kind == SEGREMIX_EXACT_REVERSE ? -0.5 : 0.5;
+        pc[n].a = 0.0; pc[n].b = lr; pc[n].g = g; pc[n].l = 0.0; pc[n].sgn = 1.0; n++;
+        pc[n].a = lr; pc[n].b = L; pc[n].g = -g; pc[n].l = 2.0 * g * lr; pc[n].sgn = 1.0; n++;
+    }
+    /* minus omega_s (5.37) as four one-signed exponentials */
+    pc[n].a = 0.0; pc[n].b = L; pc[n].g = 0.5; pc[n].l = L1 - 0.5 * L - ld0; pc[n].sgn = -1.0; n++;
+    pc[n].a = 0.0; pc[n].b = L; pc[n].g = -0.5; pc[n].l = L1 - 0.5 * L - ld0; pc[n].sgn = 1.0; n++;
+    pc[n].a = 0.0; pc[n].b = L; pc[n].g = -0.5; pc[n].l = -ld0; pc[n].sgn = -1.0; n++;
+    pc[n].a = 0.0; pc[n].b = L; pc[n].g = 0.5; pc[n].l = -L - ld0; pc[n].sgn = 1.0; n++;
+    return n;
+}
+
+/* Image pairs needed at tau = T/z0, or -1 if more than SEGREMIX__X_IMAX. The extended data
+   are bounded by their maximum e^{K} over the column and the result is at least about
+   e^{-L/2} (L = 1/z0), so images at distance d are dropped once d^2/(4 tau) >= 40 + L. */
+static int segremix__x_nimages(double z0, double T)
+{
+    double L = 1.0 / z0, tau = T / z0;
+    double d = 2.0 * SEGREMIX_SQRT(tau * (40.0 + L));
+    double k = SEGREMIX_CEIL((d + L) / (2.0 * L));
+    return k > (double)SEGREMIX__X_IMAX ? -1 : (int)k;
+}
+
+/* The image form of omega_tau: the initial data extended oddly about 0 and L and
+   2L-periodically, convolved with the heat kernel in closed form (erfc), times e^{-tau/4}.
+   Every term is a one-signed exponential in log form, so nothing overflows and the only
+   cancellation is local (the kernel is a Gaussian of width 2 sqrt(tau)), unlike the
+   Fourier series whose terms carry the global maximum of chi0. Returns e^{E}(w, wd). */
+static void segremix__x_images(const segremix_exact *s, double T, int km, double z, double *E,
+                               double *w, double *wd)
+{
+    segremix__x_piece_t pc[SEGREMIX__X_NPIECE];
+    double xv[SEGREMIX__X_NTERM], sv[SEGREMIX__X_NTERM];
+    double xd[3 * SEGREMIX__X_NTERM], sd[3 * SEGREMIX__X_NTERM];
+    double z0 = s->z0, L = 1.0 / z0, tau = T / z0, zeta = z / z0;
+    double rt = 2.0 * SEGREMIX_SQRT(tau), lk = -0.5 * SEGREMIX_LOG(4.0 * SEGREMIX__PI * tau);
+    int np = segremix__x_pieces(s, pc), i, k, r, nv = 0, nd = 0;
+    double Mv, Md, v, d;
+    for (i = 0; i < np; i++)
+        for (k = -km; k <= km; k++)
+            for (r = 0; r < 2; r++) {
+                /* r = 0: f(zeta' - 2kL) on [a+2kL, b+2kL]; r = 1: -f(2kL - zeta') on
+                   [2kL-b, 2kL-a]; both e^{l' + g' zeta'} */
+                double sh = 2.0 * (double)k * L, a, b, g, l, sg, A, B, base;
+                if (r == 0) {
+                    a = pc[i].a + sh; b = pc[i].b + sh; g = pc[i].g;
+                    l = pc[i].l - pc[i].g * sh; sg = pc[i].sgn;
+                } else {
+                    a = sh - pc[i].b; b = sh - pc[i].a; g = -pc[i].g;
+                    l = pc[i].l + pc[i].g * sh; sg = -pc[i].sgn;
+                }
+                if (b <= a) continue;
+                A = (a - zeta - 2.0 * g * tau) / rt;
+                B = (b - zeta - 2.0 * g * tau) / rt;
+                /* P = e^{g zeta + g^2 tau} (erfc A - erfc B)/2, times e^{-tau/4} */
+                base = l + g * zeta + (g * g - 0.25) * tau - 0.6931471805599453;
+                xv[nv] = base + segremix__x_lerfcdiff(A, B);
+                sv[nv] = sg;
+                /* d/dzeta: g P + K(zeta - a) f(a) - K(zeta - b) f(b) */
+                xd[nd] = xv[nv];
+                sd[nd++] = sg * g;
+                xd[nd] = l + g * a + lk - (zeta - a) * (zeta - a) / (4.0 * tau) - 0.25 * tau;
+                sd[nd++] = sg;
+                xd[nd] = l + g * b + lk - (zeta - b) * (zeta - b) / (4.0 * tau) - 0.25 * tau;
+                sd[nd++] = -sg;
+                nv++;
+            }
+    v = segremix__x_lsum(nv, xv, sv, &Mv);
+    d = segremix__x_lsum(nd, xd, sd, &Md);
+    {
+        /* add omega_s, in the same scaled form as the Fourier branch */
+        double zeta0 = L, L0 = s->log_chi1;
+        double p = L0 + (z - 1.0) / (2.0 * z0), q = -z / (2.0 * z0), M = segremix__max(p, q);
+        double d0 = -SEGREMIX_EXPM1(-zeta0);
+        double ep = SEGREMIX_EXP(p - M), eq = SEGREMIX_EXP(q - M);
+        double e1 = SEGREMIX_EXP(-zeta), e2 = SEGREMIX_EXP(-(zeta0 - zeta));
+        double ws = (ep * (-SEGREMIX_EXPM1(-zeta)) + eq * (-SEGREMIX_EXPM1(-(zeta0 - zeta)))) / d0;
+        double wsd = 0.5 * (ep * (1.0 + e1) - eq * (1.0 + e2)) / d0;
+        double EE = segremix__max(M, segremix__max(Mv, Md));
+        *E = EE;
+        *w = SEGREMIX_EXP(M - EE) * ws + SEGREMIX_EXP(Mv - EE) * v;
+        *wd = SEGREMIX_EXP(M - EE) * wsd + SEGREMIX_EXP(Md - EE) * d;
+    }
+}
+
+static int segremix__x_kind_ok(const segremix_exact *s)
+{
+    if (!s || s->kind < SEGREMIX_EXACT_HOMOGENEOUS || s->kind > SEGREMIX_EXACT_CELLS) return 0;
+    if (s->z0 != s->z0 || s->z0 < 0.0) return 0;
+    if (s->kind == SEGREMIX_EXACT_CELLS && (s->z0 == 0.0 || !s->coef || s->nterms < 1)) return 0;
+    return 1;
+}
+
+/* How to evaluate at T: km >= 0 image pairs (closed forms, z0 T <= 0.1: few images, and
+   no global cancellation) or else N Fourier terms. */
+typedef struct segremix__x_plan { int N, km; } segremix__x_plan;
+
+#ifndef SEGREMIX__X_SWITCH
+#define SEGREMIX__X_SWITCH 0.1
+#endif
+
+static int segremix__x_check(const segremix_exact *s, double T, segremix__x_plan *pl)
+{
+    if (!segremix__x_kind_ok(s)) return SEGREMIX_ERR_PARAMS;
+    if (T != T || T < 0.0) return SEGREMIX_ERR_DT;
+    pl->N = 0;
+    pl->km = -1;
+    if (T == 0.0 && s->kind != SEGREMIX_EXACT_CELLS) return SEGREMIX_OK;
+    if (s->z0 > 0.0 && segremix__finite(T)) {
+        if (s->kind != SEGREMIX_EXACT_CELLS && s->z0 * T <= SEGREMIX__X_SWITCH) {
+            pl->km = segremix__x_nimages(s->z0, T);
+            if (pl->km >= 0) return SEGREMIX_OK;
+        }
+        pl->N = segremix_exact_nterms(s->z0, T);
+        if (pl->N < 0) return SEGREMIX_ERR_DT;
+        if (s->kind == SEGREMIX_EXACT_CELLS && pl->N > s->nterms) return SEGREMIX_ERR_DT;
+    }
+    return SEGREMIX_OK;
+}
+
+static void segremix__x_eval(const segremix_exact *s, double T, const segremix__x_plan *pl,
+                             double z, double *E, double *w, double *wd)
+{
+    if (pl->km >= 0) segremix__x_images(s, T, pl->km, z, E, w, wd);
+    else segremix__x_omega(s, T, pl->N, z, E, w, wd);
+}
+
+/* Initial value of a closed-form kind at z. */
+static double segremix__x_initial(const segremix_exact *s, double z)
+{
+    if (s->kind == SEGREMIX_EXACT_HOMOGENEOUS) return s->par;
+    if (s->kind == SEGREMIX_EXACT_REVERSE) return z < s->par ? 1.0 : 0.0;
+    return z < s->par ? 0.0 : 1.0;
+}
+
+SEGREMIX_DEF int segremix_exact_point(const segremix_exact *s, double T, int n, const double *z,
+                                      double *phi)
+{
+    int i, rc;
+    segremix__x_plan pl;
+    if (!s || !z || !phi) return SEGREMIX_ERR_NULL;
+    if (n < 1) return SEGREMIX_ERR_SIZE;
+    if (!segremix__x_zok(n, z)) return SEGREMIX_ERR_DEPTH;
+    rc = segremix__x_check(s, T, &pl);
+    if (rc != SEGREMIX_OK) return rc;
+    for (i = 0; i < n; i++) {
+        double v;
+        if (T == 0.0) v = segremix__x_initial(s, z[i]);
+        else if (!segremix__finite(T)) v = segremix__x_steady(s->z0, s->phim, z[i]);
+        else if (s->z0 == 0.0) v = segremix__x_shock_point(s->kind, s->par, T, z[i]);
+        else {
+            double E, w, wd;
+            segremix__x_eval(s, T, &pl, z[i], &E, &w, &wd);
+            v = w > 0.0 ? 0.5 - wd / w : (wd > 0.0 ? 0.0 : 1.0);
+        }
+        phi[i] = segremix__min(1.0, segremix__max(0.0, v));
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_exact_cells(const segremix_exact *s, double T, int nz, double *phi)
+{
+    int k, rc;
+    segremix__x_plan pl;
+    double dz;
+    if (!s || !phi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    rc = segremix__x_check(s, T, &pl);
+    if (rc != SEGREMIX_OK) return rc;
+    dz = 1.0 / (double)nz;
+    if (!segremix__finite(T)) {
+        segremix__steady(nz, s->z0, s->phim, phi);
+        return SEGREMIX_OK;
+    }
+    if (s->z0 == 0.0 || T == 0.0) {
+        /* T == 0 (closed forms) is the D = 0 solution at T = 0 for every kind */
+        for (k = 0; k < nz; k++) {
+            double a = (double)k * dz, b = (k + 1 == nz) ? 1.0 : (double)(k + 1) * dz;
+            double v = segremix__x_shock_int(s->kind, s->par, T, a, b) / (b - a);
+            phi[k] = segremix__min(1.0, segremix__max(0.0, v));
+        }
+        return SEGREMIX_OK;
+    }
+    {
+        /* int_a^b phi dz = (b-a)/2 - z0 [ln omega]_a^b, ln omega(0) = 0 exactly */
+        double lo = 0.0;
+        for (k = 0; k < nz; k++) {
+            double b = (k + 1 == nz) ? 1.0 : (double)(k + 1) * dz, E, w, wd, lb, v;
+            segremix__x_eval(s, T, &pl, b, &E, &w, &wd);
+            lb = E + SEGREMIX_LOG(w > 0.0 ? w : 1e-300);
+            v = 0.5 - s->z0 * (lb - lo) / dz;
+            phi[k] = segremix__min(1.0, segremix__max(0.0, v));
+            lo = lb;
+        }
+    }
+    return SEGREMIX_OK;
+}
+
+static int segremix__x_z0ok(double z0)
+{
+    return z0 == 0.0 || (z0 >= SEGREMIX_EXACT_Z0_MIN && z0 <= 1e6);
+}
+
+SEGREMIX_DEF int segremix_exact_init(segremix_exact *s, int kind, double par, double z0)
+{
+    segremix_exact r;
+    if (!s) return SEGREMIX_ERR_NULL;
+    if (kind < SEGREMIX_EXACT_HOMOGENEOUS || kind > SEGREMIX_EXACT_NORMAL) return SEGREMIX_ERR_PARAMS;
+    if (z0 != z0 || !segremix__x_z0ok(z0)) return SEGREMIX_ERR_PARAMS;
+    if (!segremix__finite(par)) return kind == SEGREMIX_EXACT_HOMOGENEOUS ? SEGREMIX_ERR_PHI
+                                                                          : SEGREMIX_ERR_PARAMS;
+    if (kind == SEGREMIX_EXACT_HOMOGENEOUS) {
+        if (par < -SEGREMIX_PHI_TOL || par > 1.0 + SEGREMIX_PHI_TOL) return SEGREMIX_ERR_PHI;
+    } else if (par < 0.0 || par > 1.0) return SEGREMIX_ERR_PARAMS;
+    par = segremix__min(1.0, segremix__max(0.0, par));
+    r.kind = kind;
+    r.par = par;
+    r.z0 = z0;
+    r.nterms = 0;
+    r.coef = NULL;
+    r.phim = kind == SEGREMIX_EXACT_HOMOGENEOUS ? par
+           : kind == SEGREMIX_EXACT_REVERSE ? par : 1.0 - par;
+    r.log_chi1 = 0.0;
+    r.log_scale = 0.0;
+    if (z0 > 0.0) {
+        r.log_chi1 = (0.5 - r.phim) / z0;
+        r.log_scale = kind == SEGREMIX_EXACT_HOMOGENEOUS ? segremix__max(0.0, r.log_chi1)
+                    : kind == SEGREMIX_EXACT_REVERSE ? -par / (2.0 * z0) : par / (2.0 * z0);
+    }
+    *s = r;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_exact_init_cells(segremix_exact *s, double z0, int nc,
+                                           const double *phi0, int nterms, double *coef)
+{
+    int j, n;
+    double dz, G, K, mass;
+    if (!s || !phi0 || !coef) return SEGREMIX_ERR_NULL;
+    if (nc < 1 || nterms < 1) return SEGREMIX_ERR_SIZE;
+    if (z0 != z0 || z0 < SEGREMIX_EXACT_CELLS_Z0_MIN || z0 > 1e6) return SEGREMIX_ERR_PARAMS;
+    for (j = 0; j < nc; j++)
+        if (!segremix__finite(phi0[j]) || phi0[j] < -SEGREMIX_PHI_TOL ||
+            phi0[j] > 1.0 + SEGREMIX_PHI_TOL)
+            return SEGREMIX_ERR_PHI;
+    dz = 1.0 / (double)nc;
+    /* G(z) = int_0^z (1/2 - phi0): ln chi0 = G/z0, piecewise linear; K = max G/z0 */
+    G = 0.0;
+    K = 0.0;
+    mass = 0.0;
+    for (j = 0; j < nc; j++) {
+        double f = segremix__min(1.0, segremix__max(0.0, phi0[j]));
+        mass += f;
+        G += (0.5 - f) * dz;
+        K = segremix__max(K, G / z0);
+    }
+    for (n = 1; n <= nterms; n++) {
+        double beta = (double)n * SEGREMIX__PI, b = 0.0, k = beta * z0, sgn = (n & 1) ? -1.0 : 1.0;
+        double Ga = 0.0, za = 0.0, fa = SEGREMIX_EXP(-K), sa = 0.0, ca = 1.0;
+        for (j = 0; j < nc; j++) {
+            double f = segremix__min(1.0, segremix__max(0.0, phi0[j]));
+            double al = (0.5 - f) / z0, zb = (j + 1 == nc) ? 1.0 : (double)(j + 1) * dz;
+            double Gb = Ga + (0.5 - f) * dz, fb = SEGREMIX_EXP(Gb / z0 - K);
+            double sb = SEGREMIX_SIN(beta * zb), cb = SEGREMIX_COS(beta * zb);
+            /* (5.44) on one layer, e^{(G - K)/z0} folded into the end values */
+            b += (fb * (al * sb - beta * cb) - fa * (al * sa - beta * ca)) / (al * al + beta * beta);
+            Ga = Gb;
+            za = zb;
+            fa = fb;
+            sa = sb;
+            ca = cb;
+        }
+        (void)za;
+        b *= 2.0;
+        /* minus C_n (5.34), scaled */
+        b -= 8.0 * k * z0 / (1.0 + 4.0 * k * k) *
+             (SEGREMIX_EXP(-K) - sgn * SEGREMIX_EXP(G / z0 - K));
+        coef[n - 1] = b;
+    }
+    s->kind = SEGREMIX_EXACT_CELLS;
+    s->par = 0.0;
+    s->z0 = z0;
+    s->phim = segremix__min(1.0, segremix__max(0.0, mass * dz));
+    s->log_chi1 = G / z0;
+    s->log_scale = K;
+    s->nterms = nterms;
+    s->coef = coef;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_exact_chute(int kind, double par, double amp, double freq, double S,
+                                      double D, double u0, double x, double t, int n,
+                                      const double *z, double *phi)
+{
+    segremix_exact s;
+    double tc, pm = par;
+    int rc;
+    if (!z || !phi) return SEGREMIX_ERR_NULL;
+    if (n < 1) return SEGREMIX_ERR_SIZE;
+    if (!segremix__finite(S) || !segremix__finite(D) || !segremix__finite(u0) || S <= 0.0 ||
+        D < 0.0 || u0 <= 0.0 || !segremix__finite(amp) || !segremix__finite(freq))
+        return SEGREMIX_ERR_PARAMS;
+    if (!segremix__finite(x) || x < 0.0) return SEGREMIX_ERR_DEPTH;
+    if (!segremix__finite(t) || t < 0.0) return SEGREMIX_ERR_DT;
+    if (x < u0 * t) {
+        double ts = t - x / u0;   /* entry time of the column now at x */
+        tc = x / u0;
+        if (kind == SEGREMIX_EXACT_HOMOGENEOUS) pm = par + amp * SEGREMIX_SIN(freq * ts);
+    } else {
+        tc = t;
+    }
+    rc = segremix_exact_init(&s, kind, pm, D / S);
+    if (rc != SEGREMIX_OK) return rc;
+    return segremix_exact_point(&s, S * tc, n, z, phi);
+}
 #endif /* SEGREMIX_NO_EXACT */
 
 /* ==== host helpers: implementation ==== */
 #ifndef SEGREMIX_NO_HOST
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f)
+{
+    int k;
+    if (!f) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (kind != SEGREMIX_PROFILE_PLUG && kind != SEGREMIX_PROFILE_LINEAR &&
+        kind != SEGREMIX_PROFILE_BAGNOLD) return SEGREMIX_ERR_PARAMS;
+    if (kind == SEGREMIX_PROFILE_LINEAR && !(alpha >= 0.0 && alpha <= 1.0)) return SEGREMIX_ERR_PARAMS;
+    for (k = 0; k < nz; k++) {
+        double za = (double)k / (double)nz, zb = (double)(k + 1) / (double)nz;
+        if (kind == SEGREMIX_PROFILE_PLUG) f[k] = 1.0;
+        else if (kind == SEGREMIX_PROFILE_LINEAR) f[k] = alpha + (1.0 - alpha) * (za + zb);
+        else { /* mean of (5/3)(1-(1-z)^1.5) over [za,zb]: its integral is (5/3)(z + 0.4 (1-z)^2.5) */
+            double a = 1.0 - za, b = 1.0 - zb;
+            f[k] = (5.0 / 3.0) * (1.0 - 0.4 * (a * a * SEGREMIX_SQRT(a) - b * b * SEGREMIX_SQRT(b)) * (double)nz);
+        }
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
+{
+    int k;
+    double mean = 0.0;
+    if (!div || !w) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!segremix__finite(div[k])) return SEGREMIX_ERR_W;
+        mean += div[k];
+    }
+    if (!segremix__finite(mean)) return SEGREMIX_ERR_W;
+    mean /= (double)nz;
+    w[0] = 0.0;
+    for (k = 0; k + 1 < nz; k++) w[k + 1] = w[k] + (mean - div[k]);
+    w[nz] = 0.0; /* the telescoped sum is round-off here; the surface is a material surface */
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t)
+{
+    int k;
+    if (!t) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
+    if (w) {
+        for (k = 1; k < nz; k++) if (!segremix__finite(w[k])) return SEGREMIX_ERR_W;
+        for (k = 0; k < nz && h > 0.0; k++) {
+            double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
+            if (!(h / (double)nz + dt * (wr - wl) > 0.0)) return SEGREMIX_ERR_W;
+        }
+    }
+    for (k = 0; k < nz; k++) {
+        double wl = (w && k > 0) ? w[k] : 0.0, wr = (w && k + 1 < nz) ? w[k + 1] : 0.0;
+        t[k] = h / (double)nz + dt * (wr - wl);
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi)
+{
+    int k;
+    double s = 0.0;
+    if (!phi || !fphi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!(phi[k] >= -SEGREMIX_PHI_TOL && phi[k] <= 1.0 + SEGREMIX_PHI_TOL)) return SEGREMIX_ERR_PHI;
+        if (f && !segremix__finite(f[k])) return SEGREMIX_ERR_PARAMS;
+        s += (f ? f[k] : 1.0) * phi[k];
+    }
+    *fphi = s / (double)nz;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean)
+{
+    return segremix_column_flux(nz, phi, (const double *)0, mean);
+}
+
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi)
+{
+    double m, z0;
+    int rc;
+    if (!p || !phi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(p->S >= 0.0) || !(p->D >= 0.0) || !segremix__finite(p->S) || !segremix__finite(p->D))
+        return SEGREMIX_ERR_PARAMS;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    rc = segremix_column_mean(nz, phi, &m);
+    if (rc != SEGREMIX_OK) return rc;
+    if (h == 0.0 || nz == 1) return SEGREMIX_OK;
+    if (m < 0.0) m = 0.0; /* within SEGREMIX_PHI_TOL of the range */
+    if (m > 1.0) m = 1.0;
+    z0 = p->S > 0.0 ? p->D / (p->S * h) : 1e300; /* no segregation: uniform */
+    return segremix_steady_state(nz, z0, m, phi);
+}
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: implementation ==== */
@@ -921,28 +2050,42 @@ typedef long long segremix__vi __attribute__((vector_size(64), aligned(8), may_a
         (f) = SEGREMIX__SEL((a) <= (b), fm_, SEGREMIX__SEL(fa_ > fb_, fa_, fb_));      \
     } while (0)
 
-/* segremix__seg1 on the lanes: one pass, the flux of the face below carried along */
+/* segremix__seg1 on the lanes: one pass, the flux of the face below and the TwoSum
+   carry handed along, tails below DBL_MIN set to 0, exactly as the scalar code */
+#define SEGREMIX__SEG_ROW(dst, a, b, c, fb, carry, half, dmin, zero)                  \
+    do {                                                                              \
+        segremix__v f_, u_, s_, bv_, as_;                                             \
+        SEGREMIX__GODUNOV_V(f_, a, b, half);                                          \
+        u_ = (carry) - (c) * (f_ - (fb));                                             \
+        s_ = (a) + u_;                                                                \
+        bv_ = s_ - (a);                                                               \
+        (carry) = ((a) - (s_ - bv_)) + (u_ - bv_);                                    \
+        as_ = (segremix__v)((segremix__vi)s_ & 0x7fffffffffffffffll);                 \
+        SEGREMIX__S(dst, SEGREMIX__SEL(as_ < (dmin), zero, s_));                      \
+        (fb) = f_;                                                                    \
+    } while (0)
 static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
                                  double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
 {
     int k;
-    segremix__v c0 = SEGREMIX__L(c), c1 = SEGREMIX__L(c + 8), zero = c0 * 0.0;
-    segremix__v fb0 = zero, fb1 = zero, a0 = SEGREMIX__L(X), a1 = SEGREMIX__L(X + 8), half = zero + 0.5;
+    segremix__v c0 = SEGREMIX__L(c), c1 = SEGREMIX__L(c + 8), zero = c0 * 0.0, half = zero + 0.5;
+    segremix__v dmin = zero + DBL_MIN, fb0 = zero, fb1 = zero, k0 = zero, k1 = zero, t0, t1;
+    segremix__v a0 = SEGREMIX__L(X), a1 = SEGREMIX__L(X + 8);
     (void)F;
     for (k = 1; k < nz; k++) {
         double *hi = SEGREMIX__AT(X, k);
-        segremix__v b0 = SEGREMIX__L(hi), b1 = SEGREMIX__L(hi + 8), f0, f1;
-        SEGREMIX__GODUNOV_V(f0, a0, b0, half);
-        SEGREMIX__GODUNOV_V(f1, a1, b1, half);
-        SEGREMIX__S(hi - SEGREMIX__W, a0 - c0 * (f0 - fb0));
-        SEGREMIX__S(hi - SEGREMIX__W + 8, a1 - c1 * (f1 - fb1));
-        fb0 = f0;
-        fb1 = f1;
+        segremix__v b0 = SEGREMIX__L(hi), b1 = SEGREMIX__L(hi + 8);
+        SEGREMIX__SEG_ROW(hi - SEGREMIX__W, a0, b0, c0, fb0, k0, half, dmin, zero);
+        SEGREMIX__SEG_ROW(hi - SEGREMIX__W + 8, a1, b1, c1, fb1, k1, half, dmin, zero);
         a0 = b0;
         a1 = b1;
     }
-    SEGREMIX__S(SEGREMIX__AT(X, nz - 1), a0 - c0 * (zero - fb0));
-    SEGREMIX__S(SEGREMIX__AT(X, nz - 1) + 8, a1 - c1 * (zero - fb1));
+    a0 = a0 + (c0 * fb0 + k0);
+    a1 = a1 + (c1 * fb1 + k1);
+    t0 = (segremix__v)((segremix__vi)a0 & 0x7fffffffffffffffll);
+    t1 = (segremix__v)((segremix__vi)a1 & 0x7fffffffffffffffll);
+    SEGREMIX__S(SEGREMIX__AT(X, nz - 1), SEGREMIX__SEL(t0 < dmin, zero, a0));
+    SEGREMIX__S(SEGREMIX__AT(X, nz - 1) + 8, SEGREMIX__SEL(t1 < dmin, zero, a1));
 }
 
 /* rows of W consecutive values from src (row stride ls) into X, bounded to [0,1] */
@@ -1096,15 +2239,26 @@ static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT in
 static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
                                  double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
 {
-    int k, l, i, n = nz * SEGREMIX__W;
-    /* fluxes of all faces in one flat loop (face k of lane l at F[k*W + l]), so that the
-       vectoriser if-converts the selects; then the update, as in segremix__seg1 */
-    for (l = 0; l < SEGREMIX__W; l++) F[l] = F[n + l] = 0.0;
-    for (i = SEGREMIX__W; i < n; i++) F[i] = segremix__godunov(X[i - SEGREMIX__W], X[i]);
-    for (k = 0; k < nz; k++) {
-        double *x = X + (size_t)k * SEGREMIX__W;
-        const double *f = F + (size_t)k * SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) x[l] = x[l] - c[l] * (f[l + SEGREMIX__W] - f[l]);
+    int k, l;
+    double fb[SEGREMIX__W], carry[SEGREMIX__W];
+    (void)F;
+    for (l = 0; l < SEGREMIX__W; l++) fb[l] = carry[l] = 0.0;
+    for (k = 1; k < nz; k++) {
+        double *lo = X + (size_t)(k - 1) * SEGREMIX__W, *hi = lo + SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) {
+            double a = lo[l], f = segremix__godunov(a, hi[l]);
+            double u = carry[l] - c[l] * (f - fb[l]), s = a + u, bv = s - a;
+            carry[l] = (a - (s - bv)) + (u - bv);
+            lo[l] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
+            fb[l] = f;
+        }
+    }
+    {
+        double *t = X + (size_t)(nz - 1) * SEGREMIX__W;
+        for (l = 0; l < SEGREMIX__W; l++) {
+            double a = t[l] + (c[l] * fb[l] + carry[l]);
+            t[l] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
+        }
     }
 }
 
@@ -1274,6 +2428,7 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
     if (nz < 1 || ncol < 1) return SEGREMIX_ERR_SIZE;
     nwork = segremix_columns_work_size(nz, ncol);
     if (nwork == 0) return SEGREMIX_ERR_SIZE;
+    if ((uintptr_t)work % sizeof(double) != 0) return SEGREMIX_ERR_WORK; /* used as doubles */
     {
         /* p and dt: the checks segremix_step makes, on a harmless one-layer column */
         double one = 0.5, scratch[64];
@@ -1346,16 +2501,17 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             int j = j0 + l;
             double hj = h[j];
             ns[l] = 0; /* 0: one by one */
-            if (p->order == 1 && hj > 0.0 && dt > 0.0 && nz > 1 && (p->S > 0.0 || p->D > 0.0) &&
-                !(p->S > 0.0 && p->S * dt / hj >= p->relax_after)) {
-                /* the sub-step arithmetic of segremix__advance, expression for expression */
+            if (p->order == 1 && hj > 0.0 && dt > 0.0 && nz > 1 && hj / (double)nz > 0.0 &&
+                (p->S > 0.0 || p->D > 0.0) && !(p->S > 0.0 && p->S * dt / hj >= p->relax_after)) {
+                /* the sub-step arithmetic of segremix__advance, expression for expression;
+                   only its plain regime (no coarsening, no equilibrium) goes in lanes */
                 double dz = hj / (double)nz, cour = p->courant;
                 double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0, tau;
                 if (need < 1.0) need = 1.0;
                 if (need <= (double)p->max_substeps) {
                     tau = dt / need;
                     cc[l] = p->S * tau / dz;
-                    rr[l] = p->D * tau / (dz * dz);
+                    rr[l] = p->D * tau / dz / dz;
                     if ((cc[l] > 0.0) == (p->S > 0.0) && (rr[l] > 0.0) == (p->D > 0.0))
                         ns[l] = (int)need;
                 }
@@ -1407,10 +2563,13 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             if (w)
                 for (i = 0; i < nb; i++) {
                     int j = j0 + lane[i];
+                    double dz = h[j] / (double)nz, *fa = ws, *vals = ws + (nz + 1);
                     for (k = 0; k < nz; k++) col[k] = X[(size_t)k * SEGREMIX__W + i];
-                    for (k = 0; k <= nz; k++) wcol[k] = w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs];
-                    segremix__remap(nz, h[j] / (double)nz, dt, wcol, col, ws);
-                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = col[k];
+                    for (k = 0; k < nz; k++) /* the intermediate faces, as segremix__advance */
+                        fa[k] = (double)k * dz + (k ? dt * w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs] : 0.0);
+                    fa[nz] = (double)nz * dz;
+                    segremix__remap(nz, fa, col, nz, dz, vals);
+                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = vals[k];
                 }
             if (p->D > 0.0 && !(have_piv && memcmp(RP, r8, sizeof r8) == 0)) {
                 segremix__be_pivots_lanes(nz, r8, INV);

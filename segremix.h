@@ -777,25 +777,39 @@ static double segremix__godunov(double a, double b)
     return a <= b ? fm : fx;
 }
 
-/* One explicit Godunov segregation step, c = S tau/dz <= 1: monotone, conservative. */
+/* One explicit Godunov segregation step, c = S tau/dz <= 1: monotone, conservative.
+   Each layer's update is added with the part its rounding dropped (TwoSum) handed on to
+   the next layer: near phi = 1 the updates are below half an ulp of phi, and dropping
+   them loses mass steadily (one ulp per step in a pure layer). That hand-on is a
+   recurrence of six dependent additions a layer, so the column is swept from both ends
+   at once, the lower half upward and the upper half downward, two chains of half the
+   length; the middle layer m = nz/2 takes both carries (the one rounding a call drops,
+   as the top layer did in a single sweep). Tails below DBL_MIN are set to 0 (mass below
+   1e-307), so no subnormal is ever computed on. */
 static void segremix__seg1(int nz, double c, double *phi)
 {
-    int k;
-    double a = phi[0], fb = 0.0, carry = 0.0;
-    for (k = 1; k < nz; k++) {
-        double b = phi[k], f = segremix__godunov(a, b);
-        double u = carry - c * (f - fb), s = a + u, bv = s - a;
-        /* the part of the update that the rounding of a + u dropped (TwoSum), handed to
-           the next layer: near phi = 1 the updates are below half an ulp of phi, and
-           dropping them loses mass steadily (one ulp per step in a pure layer). */
-        carry = (a - (s - bv)) + (u - bv);
-        /* no subnormals: a tail that has decayed below DBL_MIN is 0 (mass < 1e-307) */
-        phi[k - 1] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
+    int m = nz / 2, U = nz - 1 - m, i;
+    double a = phi[0], fb = 0.0, cl = 0.0;     /* lower chain: layer i-1, flux below it */
+    double t = phi[nz - 1], ft = 0.0, cu = 0.0; /* upper chain: layer nz-i, flux above it */
+    for (i = 1; i <= m; i++) {
+        double b = phi[i], f = segremix__godunov(a, b);
+        double u = cl - c * (f - fb), s = a + u, bv = s - a;
+        cl = (a - (s - bv)) + (u - bv);
+        phi[i - 1] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
         fb = f;
         a = b;
+        if (i <= U) { /* layer nz-i; its lower neighbour is not yet written */
+            double bl = phi[nz - i - 1], g = segremix__godunov(bl, t);
+            double v = cu - c * (ft - g), s2 = t + v, bw = s2 - t;
+            cu = (t - (s2 - bw)) + (v - bw);
+            phi[nz - i] = SEGREMIX_FABS(s2) < DBL_MIN ? 0.0 : s2;
+            ft = g;
+            t = bl;
+        }
     }
-    a = a + (c * fb + carry);
-    phi[nz - 1] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
+    /* layer m: a is its old value, fb the flux below it, ft the flux above (0 at the top) */
+    a = a + ((cl + cu) - c * (ft - fb));
+    phi[m] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
 }
 
 /* The flux-form backward-Euler diffusion step for r = D tau/dz^2: unknowns
@@ -2050,42 +2064,50 @@ typedef long long segremix__vi __attribute__((vector_size(64), aligned(8), may_a
         (f) = SEGREMIX__SEL((a) <= (b), fm_, SEGREMIX__SEL(fa_ > fb_, fa_, fb_));      \
     } while (0)
 
-/* segremix__seg1 on the lanes: one pass, the flux of the face below and the TwoSum
-   carry handed along, tails below DBL_MIN set to 0, exactly as the scalar code */
-#define SEGREMIX__SEG_ROW(dst, a, b, c, fb, carry, half, dmin, zero)                  \
+/* segremix__seg1 on the lanes, the same two chains; 2 halves x 2 chains per row */
+#define SEGREMIX__UPD(dst, x, ftop, fbot, carry, c, dmin, zero)                       \
     do {                                                                              \
-        segremix__v f_, u_, s_, bv_, as_;                                             \
-        SEGREMIX__GODUNOV_V(f_, a, b, half);                                          \
-        u_ = (carry) - (c) * (f_ - (fb));                                             \
-        s_ = (a) + u_;                                                                \
-        bv_ = s_ - (a);                                                               \
-        (carry) = ((a) - (s_ - bv_)) + (u_ - bv_);                                    \
+        segremix__v u_ = (carry) - (c) * ((ftop) - (fbot)), s_ = (x) + u_, bv_ = s_ - (x), as_; \
+        (carry) = ((x) - (s_ - bv_)) + (u_ - bv_);                                    \
         as_ = (segremix__v)((segremix__vi)s_ & 0x7fffffffffffffffll);                 \
         SEGREMIX__S(dst, SEGREMIX__SEL(as_ < (dmin), zero, s_));                      \
-        (fb) = f_;                                                                    \
     } while (0)
 static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
                                  double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
 {
-    int k;
+    int m = nz / 2, U = nz - 1 - m, i;
+    const double *top = SEGREMIX__AT(X, nz - 1);
     segremix__v c0 = SEGREMIX__L(c), c1 = SEGREMIX__L(c + 8), zero = c0 * 0.0, half = zero + 0.5;
-    segremix__v dmin = zero + DBL_MIN, fb0 = zero, fb1 = zero, k0 = zero, k1 = zero, t0, t1;
-    segremix__v a0 = SEGREMIX__L(X), a1 = SEGREMIX__L(X + 8);
+    segremix__v dmin = zero + DBL_MIN, as0, as1;
+    segremix__v a0 = SEGREMIX__L(X), a1 = SEGREMIX__L(X + 8), fb0 = zero, fb1 = zero, cl0 = zero, cl1 = zero;
+    segremix__v t0 = SEGREMIX__L(top), t1 = SEGREMIX__L(top + 8), ft0 = zero, ft1 = zero, cu0 = zero, cu1 = zero;
     (void)F;
-    for (k = 1; k < nz; k++) {
-        double *hi = SEGREMIX__AT(X, k);
-        segremix__v b0 = SEGREMIX__L(hi), b1 = SEGREMIX__L(hi + 8);
-        SEGREMIX__SEG_ROW(hi - SEGREMIX__W, a0, b0, c0, fb0, k0, half, dmin, zero);
-        SEGREMIX__SEG_ROW(hi - SEGREMIX__W + 8, a1, b1, c1, fb1, k1, half, dmin, zero);
-        a0 = b0;
-        a1 = b1;
+    for (i = 1; i <= m; i++) {
+        double *xi = SEGREMIX__AT(X, i);
+        segremix__v b0 = SEGREMIX__L(xi), b1 = SEGREMIX__L(xi + 8), f0, f1;
+        SEGREMIX__GODUNOV_V(f0, a0, b0, half);
+        SEGREMIX__GODUNOV_V(f1, a1, b1, half);
+        SEGREMIX__UPD(xi - SEGREMIX__W, a0, f0, fb0, cl0, c0, dmin, zero);
+        SEGREMIX__UPD(xi - SEGREMIX__W + 8, a1, f1, fb1, cl1, c1, dmin, zero);
+        fb0 = f0; fb1 = f1;
+        a0 = b0; a1 = b1;
+        if (i <= U) {
+            double *xk = SEGREMIX__AT(X, nz - i);
+            segremix__v l0 = SEGREMIX__L(xk - SEGREMIX__W), l1 = SEGREMIX__L(xk - SEGREMIX__W + 8), g0, g1;
+            SEGREMIX__GODUNOV_V(g0, l0, t0, half);
+            SEGREMIX__GODUNOV_V(g1, l1, t1, half);
+            SEGREMIX__UPD(xk, t0, ft0, g0, cu0, c0, dmin, zero);
+            SEGREMIX__UPD(xk + 8, t1, ft1, g1, cu1, c1, dmin, zero);
+            ft0 = g0; ft1 = g1;
+            t0 = l0; t1 = l1;
+        }
     }
-    a0 = a0 + (c0 * fb0 + k0);
-    a1 = a1 + (c1 * fb1 + k1);
-    t0 = (segremix__v)((segremix__vi)a0 & 0x7fffffffffffffffll);
-    t1 = (segremix__v)((segremix__vi)a1 & 0x7fffffffffffffffll);
-    SEGREMIX__S(SEGREMIX__AT(X, nz - 1), SEGREMIX__SEL(t0 < dmin, zero, a0));
-    SEGREMIX__S(SEGREMIX__AT(X, nz - 1) + 8, SEGREMIX__SEL(t1 < dmin, zero, a1));
+    a0 = a0 + ((cl0 + cu0) - c0 * (ft0 - fb0));
+    a1 = a1 + ((cl1 + cu1) - c1 * (ft1 - fb1));
+    as0 = (segremix__v)((segremix__vi)a0 & 0x7fffffffffffffffll);
+    as1 = (segremix__v)((segremix__vi)a1 & 0x7fffffffffffffffll);
+    SEGREMIX__S(SEGREMIX__AT(X, m), SEGREMIX__SEL(as0 < dmin, zero, a0));
+    SEGREMIX__S(SEGREMIX__AT(X, m) + 8, SEGREMIX__SEL(as1 < dmin, zero, a1));
 }
 
 /* rows of W consecutive values from src (row stride ls) into X, bounded to [0,1] */
@@ -2239,26 +2261,30 @@ static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT in
 static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
                                  double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
 {
-    int k, l;
-    double fb[SEGREMIX__W], carry[SEGREMIX__W];
+    int m = nz / 2, U = nz - 1 - m, i, l;
     (void)F;
-    for (l = 0; l < SEGREMIX__W; l++) fb[l] = carry[l] = 0.0;
-    for (k = 1; k < nz; k++) {
-        double *lo = X + (size_t)(k - 1) * SEGREMIX__W, *hi = lo + SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) {
-            double a = lo[l], f = segremix__godunov(a, hi[l]);
-            double u = carry[l] - c[l] * (f - fb[l]), s = a + u, bv = s - a;
-            carry[l] = (a - (s - bv)) + (u - bv);
-            lo[l] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
-            fb[l] = f;
+    for (l = 0; l < SEGREMIX__W; l++) {
+        /* lane by lane, the operations of segremix__seg1 */
+        double *x = X + l, a = x[0], fb = 0.0, cl = 0.0;
+        double t = x[(size_t)(nz - 1) * SEGREMIX__W], ft = 0.0, cu = 0.0;
+        for (i = 1; i <= m; i++) {
+            double b = x[(size_t)i * SEGREMIX__W], f = segremix__godunov(a, b);
+            double u = cl - c[l] * (f - fb), s = a + u, bv = s - a;
+            cl = (a - (s - bv)) + (u - bv);
+            x[(size_t)(i - 1) * SEGREMIX__W] = SEGREMIX_FABS(s) < DBL_MIN ? 0.0 : s;
+            fb = f;
+            a = b;
+            if (i <= U) {
+                double bl = x[(size_t)(nz - i - 1) * SEGREMIX__W], g = segremix__godunov(bl, t);
+                double v = cu - c[l] * (ft - g), s2 = t + v, bw = s2 - t;
+                cu = (t - (s2 - bw)) + (v - bw);
+                x[(size_t)(nz - i) * SEGREMIX__W] = SEGREMIX_FABS(s2) < DBL_MIN ? 0.0 : s2;
+                ft = g;
+                t = bl;
+            }
         }
-    }
-    {
-        double *t = X + (size_t)(nz - 1) * SEGREMIX__W;
-        for (l = 0; l < SEGREMIX__W; l++) {
-            double a = t[l] + (c[l] * fb[l] + carry[l]);
-            t[l] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
-        }
+        a = a + ((cl + cu) - c[l] * (ft - fb));
+        x[(size_t)m * SEGREMIX__W] = SEGREMIX_FABS(a) < DBL_MIN ? 0.0 : a;
     }
 }
 

@@ -47,6 +47,9 @@
      SEGREMIX_NO_EXACT        leave out the paper's exact solutions
      SEGREMIX_NO_HOST         leave out the host helpers (profiles, face fluxes)
      SEGREMIX_NO_COLUMNS      leave out the many-column step
+     SEGREMIX_NO_VECTOR_EXTENSIONS
+                              step_columns without GCC/Clang vector extensions (plain loops,
+                              same results, slower); they are used only when available
      SEGREMIX_ALLOW_FAST_MATH build the implementation under -ffast-math anyway (it stops
                               with #error otherwise): the input checks still hold, the mass
                               is then kept only to about nz eps per call
@@ -2040,7 +2043,7 @@ SEGREMIX_DEF size_t segremix_columns_work_size(int nz, int ncol)
    is layer k of lane l. Loops over l have a fixed trip count and no branch, so
    compilers vectorise them; the recurrences run along k, W of them at once. */
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && \
-    SEGREMIX_LANES == 16
+    SEGREMIX_LANES == 16 && defined(__AVX512F__)
 /* GCC/Clang vector extensions: a lane block is two vectors of 8 doubles (split by the
    compiler into the machine's registers), each pair of recurrences carried in registers,
    four independent chains per loop. Element for element these are the IEEE operations
@@ -2254,6 +2257,166 @@ static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT in
         SEGREMIX__S(x + 8, SEGREMIX__L(x + 8) + (u1 - y1));
         y0 = u0;
         y1 = u1;
+    }
+}
+#undef SEGREMIX__AT
+#elif (defined(__GNUC__) || defined(__clang__)) && !defined(SEGREMIX_NO_VECTOR_EXTENSIONS)
+/* The same kernels for machines with narrower vectors (SSE2, AVX2): the block is swept
+   once per machine vector of VN lanes, so that the chains' state fits the registers
+   (two 8-wide halves at once would spill on 16 registers). */
+#if defined(__AVX__)
+#define SEGREMIX__VN 4
+#else
+#define SEGREMIX__VN 2
+#endif
+typedef double segremix__v __attribute__((vector_size(SEGREMIX__VN * 8), aligned(8), may_alias));
+typedef long long segremix__vi __attribute__((vector_size(SEGREMIX__VN * 8), aligned(8), may_alias));
+#define SEGREMIX__L(ptr) (*(const segremix__v *)(const void *)(ptr))
+#define SEGREMIX__S(ptr, v) (*(segremix__v *)(void *)(ptr) = (v))
+#define SEGREMIX__AT(A, k) ((A) + (size_t)(k) * SEGREMIX__W)
+#define SEGREMIX__SEL(m, x, y) \
+    ((segremix__v)((((segremix__vi)(x)) & (segremix__vi)(m)) | (((segremix__vi)(y)) & ~(segremix__vi)(m))))
+#define SEGREMIX__HAVE_VLANES 1
+#define SEGREMIX__GODUNOV_V(f, a, b, half)                                            \
+    do {                                                                              \
+        segremix__v m_ = SEGREMIX__SEL((a) > (half), (a), SEGREMIX__SEL((b) < (half), (b), (half))); \
+        segremix__v fm_ = m_ * (m_ - 1.0), fa_ = (a) * ((a) - 1.0), fb_ = (b) * ((b) - 1.0); \
+        (f) = SEGREMIX__SEL((a) <= (b), fm_, SEGREMIX__SEL(fa_ > fb_, fa_, fb_));      \
+    } while (0)
+#define SEGREMIX__UPD(dst, x, ftop, fbot, carry, c, dmin, zero)                       \
+    do {                                                                              \
+        segremix__v u_ = (carry) - (c) * ((ftop) - (fbot)), s_ = (x) + u_, bv_ = s_ - (x), as_; \
+        (carry) = ((x) - (s_ - bv_)) + (u_ - bv_);                                    \
+        as_ = (segremix__v)((segremix__vi)s_ & 0x7fffffffffffffffll);                 \
+        SEGREMIX__S(dst, SEGREMIX__SEL(as_ < (dmin), zero, s_));                      \
+    } while (0)
+
+static void segremix__seg1_lanes(int nz, const double *SEGREMIX__RESTRICT c,
+                                 double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT F)
+{
+    int m = nz / 2, U = nz - 1 - m, i, g;
+    (void)F;
+    for (g = 0; g < SEGREMIX__W; g += SEGREMIX__VN) {
+        double *Xg = X + g;
+        segremix__v c0 = SEGREMIX__L(c + g), zero = c0 * 0.0, half = zero + 0.5, dmin = zero + DBL_MIN, as0;
+        segremix__v a0 = SEGREMIX__L(Xg), fb0 = zero, cl0 = zero;
+        segremix__v t0 = SEGREMIX__L(SEGREMIX__AT(Xg, nz - 1)), ft0 = zero, cu0 = zero;
+        for (i = 1; i <= m; i++) {
+            double *xi = SEGREMIX__AT(Xg, i);
+            segremix__v b0 = SEGREMIX__L(xi), f0;
+            SEGREMIX__GODUNOV_V(f0, a0, b0, half);
+            SEGREMIX__UPD(xi - SEGREMIX__W, a0, f0, fb0, cl0, c0, dmin, zero);
+            fb0 = f0;
+            a0 = b0;
+            if (i <= U) {
+                double *xk = SEGREMIX__AT(Xg, nz - i);
+                segremix__v l0 = SEGREMIX__L(xk - SEGREMIX__W), g0;
+                SEGREMIX__GODUNOV_V(g0, l0, t0, half);
+                SEGREMIX__UPD(xk, t0, ft0, g0, cu0, c0, dmin, zero);
+                ft0 = g0;
+                t0 = l0;
+            }
+        }
+        a0 = a0 + ((cl0 + cu0) - c0 * (ft0 - fb0));
+        as0 = (segremix__v)((segremix__vi)a0 & 0x7fffffffffffffffll);
+        SEGREMIX__S(SEGREMIX__AT(Xg, m), SEGREMIX__SEL(as0 < dmin, zero, a0));
+    }
+}
+
+static void segremix__gather_clip(int nz, const double *src, ptrdiff_t ls, double *X)
+{
+    int k, g;
+    for (k = 0; k < nz; k++) {
+        const double *s = src + (ptrdiff_t)k * ls;
+        double *x = SEGREMIX__AT(X, k);
+        for (g = 0; g < SEGREMIX__W; g += SEGREMIX__VN) {
+            segremix__v v0 = SEGREMIX__L(s + g), zero = v0 * 0.0, one = zero + 1.0;
+            v0 = SEGREMIX__SEL(zero > v0, zero, v0);
+            SEGREMIX__S(x + g, SEGREMIX__SEL(one < v0, one, v0));
+        }
+    }
+}
+
+static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r,
+                                      double *SEGREMIX__RESTRICT inv)
+{
+    int k, m = nz / 2, P = nz - 1 - m, g;
+    for (g = 0; g < SEGREMIX__W; g += SEGREMIX__VN) {
+        segremix__v d0 = SEGREMIX__L(r + g), one = d0 * 0.0 + 1.0, zero = d0 * 0.0;
+        segremix__v p0, e0, lo0 = zero, hi0 = zero;
+        d0 = 2.0 + one / d0;
+        p0 = one / d0;
+        if (P >= 1) SEGREMIX__S(inv + SEGREMIX__W + g, p0);
+        for (k = 2; k <= P; k++) {
+            e0 = one / (d0 - p0);
+            SEGREMIX__S(SEGREMIX__AT(inv, k) + g, e0);
+            if (memcmp(&e0, &p0, sizeof e0) == 0) { /* these lanes at their fixed point */
+                for (k++; k <= P; k++) SEGREMIX__S(SEGREMIX__AT(inv, k) + g, e0);
+                break;
+            }
+            p0 = e0;
+        }
+        if (m > 1) lo0 = SEGREMIX__L(SEGREMIX__AT(inv, m - 1) + g);
+        if (P >= 1) hi0 = SEGREMIX__L(SEGREMIX__AT(inv, P) + g);
+        SEGREMIX__S(inv + g, one / ((d0 - lo0) - hi0));
+    }
+}
+
+static void segremix__be_solve_lanes(int nz, const double *SEGREMIX__RESTRICT inv,
+                                     double *SEGREMIX__RESTRICT X, double *SEGREMIX__RESTRICT Q)
+{
+    int m = nz / 2, T = m - 1, B = nz - 1 - m, i, g;
+    for (g = 0; g < SEGREMIX__W; g += SEGREMIX__VN) {
+        double *Xg = X + g, *Qg = Q + g;
+        const double *Ig = inv + g;
+        segremix__v zero = SEGREMIX__L(Xg) * 0.0, y0 = zero, z0 = zero, a0;
+        if (T >= 1) {
+            y0 = SEGREMIX__L(SEGREMIX__AT(Xg, 1)) - SEGREMIX__L(Xg);
+            z0 = SEGREMIX__L(SEGREMIX__AT(Xg, nz - 1)) - SEGREMIX__L(SEGREMIX__AT(Xg, nz - 2));
+            SEGREMIX__S(SEGREMIX__AT(Qg, 1), y0);
+            SEGREMIX__S(SEGREMIX__AT(Qg, nz - 1), z0);
+            for (i = 2; i <= T; i++) {
+                a0 = SEGREMIX__L(SEGREMIX__AT(Ig, i - 1));
+                y0 = (SEGREMIX__L(SEGREMIX__AT(Xg, i)) - SEGREMIX__L(SEGREMIX__AT(Xg, i - 1))) + y0 * a0;
+                z0 = (SEGREMIX__L(SEGREMIX__AT(Xg, nz - i)) - SEGREMIX__L(SEGREMIX__AT(Xg, nz - i - 1))) + z0 * a0;
+                SEGREMIX__S(SEGREMIX__AT(Qg, i), y0);
+                SEGREMIX__S(SEGREMIX__AT(Qg, nz - i), z0);
+            }
+        }
+        if (B > T) {
+            segremix__v t0 = zero;
+            if (T >= 1) t0 = z0 * SEGREMIX__L(SEGREMIX__AT(Ig, T));
+            z0 = (SEGREMIX__L(SEGREMIX__AT(Xg, m + 1)) - SEGREMIX__L(SEGREMIX__AT(Xg, m))) + t0;
+            SEGREMIX__S(SEGREMIX__AT(Qg, m + 1), z0);
+        }
+        {
+            segremix__v r0 = SEGREMIX__L(SEGREMIX__AT(Xg, m)) - SEGREMIX__L(SEGREMIX__AT(Xg, m - 1));
+            if (T >= 1) r0 += y0 * SEGREMIX__L(SEGREMIX__AT(Ig, T));
+            if (B >= 1) r0 += z0 * SEGREMIX__L(SEGREMIX__AT(Ig, B));
+            y0 = z0 = r0 * SEGREMIX__L(Ig);
+            SEGREMIX__S(SEGREMIX__AT(Qg, m), y0);
+            if (B > T) {
+                z0 = (SEGREMIX__L(SEGREMIX__AT(Qg, m + 1)) + y0) * SEGREMIX__L(SEGREMIX__AT(Ig, B));
+                SEGREMIX__S(SEGREMIX__AT(Qg, m + 1), z0);
+            }
+        }
+        for (i = T; i >= 1; i--) {
+            int t = m - (T + 1 - i), b = nz - t;
+            a0 = SEGREMIX__L(SEGREMIX__AT(Ig, t));
+            y0 = (SEGREMIX__L(SEGREMIX__AT(Qg, t)) + y0) * a0;
+            z0 = (SEGREMIX__L(SEGREMIX__AT(Qg, b)) + z0) * a0;
+            SEGREMIX__S(SEGREMIX__AT(Qg, t), y0);
+            SEGREMIX__S(SEGREMIX__AT(Qg, b), z0);
+        }
+        SEGREMIX__S(Qg, zero);
+        SEGREMIX__S(SEGREMIX__AT(Qg, nz), zero);
+        y0 = zero;
+        for (i = 0; i < nz; i++) {
+            double *x = SEGREMIX__AT(Xg, i);
+            segremix__v u0 = SEGREMIX__L(SEGREMIX__AT(Qg, i + 1));
+            SEGREMIX__S(x, SEGREMIX__L(x) + (u0 - y0));
+            y0 = u0;
+        }
     }
 }
 #undef SEGREMIX__AT
@@ -2638,7 +2801,9 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
 
 /*
    REVISION HISTORY
-     0.1.0 (2026-12-14)  first release: the column step, steady state, result codes.
+     0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
+                         segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for
+                         bit equal to segremix_step); two-ended sweeps; cheaper steady state.
 
    LICENCE
    ------------------------------------------------------------------------------

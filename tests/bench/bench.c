@@ -135,7 +135,7 @@ typedef struct svgplot {
     int w, hgt;
 } svgplot;
 
-static double sx(const svgplot *g, double x) { return 70 + (log10(x) - g->x0) / (g->x1 - g->x0) * (g->w - 250); }
+static double sx(const svgplot *g, double x) { return 70 + (log10(x) - g->x0) / (g->x1 - g->x0) * (g->w - 280); }
 static double sy(const svgplot *g, double y) { return g->hgt - 50 - (log10(y) - g->y0) / (g->y1 - g->y0) * (g->hgt - 90); }
 
 static int svg_open(svgplot *g, const char *path, const char *title, const char *xl, const char *yl,
@@ -144,7 +144,7 @@ static int svg_open(svgplot *g, const char *path, const char *title, const char 
     int e;
     g->f = fopen(path, "w");
     if (!g->f) return 0;
-    g->w = 760; g->hgt = 480;
+    g->w = 820; g->hgt = 480;
     g->x0 = floor(log10(x0)); g->x1 = ceil(log10(x1)); g->y0 = floor(log10(y0)); g->y1 = ceil(log10(y1));
     if (g->x1 <= g->x0) g->x1 = g->x0 + 1;
     if (g->y1 <= g->y0) g->y1 = g->y0 + 1;
@@ -158,9 +158,9 @@ static int svg_open(svgplot *g, const char *path, const char *title, const char 
     for (e = (int)g->y0; e <= (int)g->y1; e++) {
         double Y = sy(g, pow(10.0, e));
         fprintf(g->f, "<line x1=\"70\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"64\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
-                Y, g->w - 180, Y, Y + 4, e);
+                Y, g->w - 210, Y, Y + 4, e);
     }
-    fprintf(g->f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">%s</text>\n", (g->w - 180 + 70) / 2, g->hgt - 12, xl);
+    fprintf(g->f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">%s</text>\n", (g->w - 210 + 70) / 2, g->hgt - 12, xl);
     fprintf(g->f, "<text x=\"16\" y=\"%d\" transform=\"rotate(-90 16 %d)\" text-anchor=\"middle\">%s</text>\n", g->hgt / 2, g->hgt / 2, yl);
     return 1;
 }
@@ -176,9 +176,9 @@ static void svg_line(svgplot *g, int idx, const char *label, const double *x, co
     for (i = 0; i < n; i++) fprintf(g->f, "%.1f,%.1f ", sx(g, x[i]), sy(g, y[i]));
     fprintf(g->f, "\"/>\n");
     for (i = 0; i < n; i++) fprintf(g->f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n", sx(g, x[i]), sy(g, y[i]), c);
-    fprintf(g->f, "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"%s/><text x=\"%d\" y=\"%d\">%s</text>\n",
-            g->w - 170, 50 + 18 * idx, g->w - 145, 50 + 18 * idx, c, dashed ? " stroke-dasharray=\"6 4\"" : "",
-            g->w - 140, 54 + 18 * idx, label);
+    if (label[0])
+        fprintf(g->f, "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"/><text x=\"%d\" y=\"%d\">%s</text>\n",
+                g->w - 200, 50 + 18 * idx, g->w - 175, 50 + 18 * idx, c, g->w - 170, 54 + 18 * idx, label);
 }
 
 static void svg_close(svgplot *g)
@@ -415,18 +415,17 @@ static void error_table(const char *svgpath, const char *build)
         double x[5], y[5];
         char title[200];
         int idx = 0;
-        sprintf(title, "L1 error at t = 0.5 against run time of one column, nz = 25..400 (%s)", build);
+        sprintf(title, "L1 error at t = 0.5 against run time, nz = 25..400, dt = 1e-3 solid, 0.05 dashed (%s)", build);
         if (svg_open(&g, svgpath, title, "CPU microseconds per column run", "L1 error", 1, 1e6, 1e-5, 1e-1)) {
             for (a = 0; a < 2; a++)
                 for (o = 0; o < nopt; o++) {
-                    char lab[80];
                     if (tim[0][a][o][0] == 0.0) continue;
                     for (b = 0; b < 5; b++) { x[b] = tim[0][a][o][b]; y[b] = err[0][a][o][b] > 0 ? err[0][a][o][b] : 1e-16; }
-                    sprintf(lab, "%s, dt %g", oname[o], DTS[a]);
-                    svg_line(&g, idx++, lab, x, y, 5, a);
+                    svg_line(&g, o, a == 0 ? oname[o] : "", x, y, 5, a);
                 }
             svg_close(&g);
         }
+        (void)idx;
     }
     free(ref); free(rw); free(pw);
 }

@@ -125,3 +125,8 @@ TEST_BINS += $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_fastmath_ref
 # ---- the table of docs/stability.md ----
 stability-table: $(BUILD)/check/check_stability
 	@$(BUILD)/check/check_stability -t
+
+# the stab tests also depend on their shared helpers
+STAB_USERS := test_extreme test_badinput
+$(foreach c,$(CONFIGS),$(foreach t,$(STAB_USERS),$(BUILD)/$(c)/$(t))) $(BUILD)/check/check_longrun \
+  $(BUILD)/check/check_stability: tests/stab_common.h

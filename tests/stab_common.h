@@ -30,13 +30,19 @@ static inline double *stab_alloc(size_t n)
     return p;
 }
 
-/* Sum of the cell values in long double (mass divided by the layer thickness). */
+/* Sum of the cell values (mass divided by the layer thickness): Neumaier-compensated in
+ * long double, so the measurement stays far below the library's round-off even where
+ * long double is double (valgrind computes x87 long double in 64 bits). */
 static inline long double stab_sum(const double *phi, int nz)
 {
-    long double s = 0.0L;
+    long double s = 0.0L, c = 0.0L;
     int k;
-    for (k = 0; k < nz; k++) s += (long double)phi[k];
-    return s;
+    for (k = 0; k < nz; k++) {
+        long double x = (long double)phi[k], t = s + x;
+        c += fabsl(s) >= fabsl(x) ? (s - t) + x : (x - t) + s;
+        s = t;
+    }
+    return s + c;
 }
 
 static inline int stab_in_unit(const double *phi, int nz)

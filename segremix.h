@@ -179,7 +179,8 @@ SEGREMIX_DEF size_t segremix_work_size(int nz);
 /* segremix_step: advance one column by one host time step dt.
      p     [in]      parameters (S, D, scheme options)
      nz    [in]      number of layers, >= 1
-     h     [in]      column depth, >= 0 (h == 0: nothing to do, returns SEGREMIX_OK)
+     h     [in]      column depth, >= 0 (h == 0: nothing to do, returns SEGREMIX_OK; so
+                     also when h/nz < DBL_MIN, a layer too thin to represent)
      dt    [in]      time step, >= 0 (dt == 0: nothing to do, returns SEGREMIX_OK)
      phi   [in,out]  nz layer averages of the small-particle fraction; phi[0] is the basal
                      layer, phi[nz-1] the surface layer. Values within SEGREMIX_PHI_TOL
@@ -650,7 +651,9 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     st->regime = SEGREMIX_REGIME_EXPLICIT;
     st->relax = 1.0;
     for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
-    if (h == 0.0 || dt == 0.0 || nz == 1) return;
+    /* layers thinner than DBL_MIN: subnormal lengths carry too few bits for the remap
+       and the Courant numbers, so such a column is treated like h == 0 */
+    if (h == 0.0 || dt == 0.0 || nz == 1 || dz < DBL_MIN) return;
     if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
     if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
     if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {

@@ -605,6 +605,21 @@ static void row_extreme_finite(void)
                 }
             }
     {
+        /* found by the fuzzer: h = 5e-320 with w; the subnormal layer edges lost 2e-4 of the
+         * mass in the remap. Layers thinner than DBL_MIN are now left alone, like h = 0. */
+        double wv[51], h = 5.0612084759977296e-320, dt = 2.3713737056616554e-12;
+        segremix_params p = segremix_params_default(115.47819846894582, 115.47819846894582);
+        int rc;
+        void *work = malloc(segremix_work_size(49));
+        for (i = 0; i <= 49; i++) wv[i] = (h / 49.0 / dt) * 0.4 * sin(1.0 + i);
+        stab_profile(STAB_RANDOM, phi, 49, 3u);
+        memcpy(out, phi, 49 * sizeof(double));
+        rc = segremix_step(&p, 49, h, dt, out, wv, work);
+        CHECK(rc == SEGREMIX_OK && memcmp(out, phi, 49 * sizeof(double)) == 0,
+              "h = 5e-320 (h/nz < DBL_MIN) with w: OK and nothing done (rc %d)", rc);
+        free(work);
+    }
+    {
         /* a tiny Courant number: the sub-step count overflows any int, capped */
         segremix_params p = segremix_params_default(1.0, 1e-3);
         segremix_stats st;

@@ -155,7 +155,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (w && memcmp(wbuf, wsnap, sizeof(double) * (size_t)(nz + 1)) != 0) FZ_FAIL("w written");
     if (!stab_in_unit(phi, nz)) FZ_FAIL("result outside [0,1] or not finite");
     if (st.substeps < 0 || st.substeps > p.max_substeps) FZ_FAIL("substeps %d over the cap", st.substeps);
-    if (h == 0.0 || dt == 0.0 || nz == 1) {
+    if (h == 0.0 || dt == 0.0 || nz == 1 || h / nz < DBL_MIN) { /* documented: nothing done */
         for (k = 0; k < nz; k++) {
             double c = phi0[k] < 0 ? 0.0 : (phi0[k] > 1 ? 1.0 : phi0[k]);
             if (phi[k] != c) FZ_FAIL("h, dt == 0 or nz == 1 changed phi[%d]", k);

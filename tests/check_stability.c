@@ -77,15 +77,17 @@ static segremix_stats run(rowfig *f, const segremix_params *p, int nz, double h,
     return st;
 }
 
+static char tbl[32768];
+static size_t tbl_len = 0;
 static void print_header(void)
 {
-    printf("| row | cases | worst mass change (nz eps) | worst symmetry defect (eps) | reference | worst vs reference | "
+    tbl_len += (size_t)sprintf(tbl + tbl_len, "| row | cases | worst mass change (nz eps) | worst symmetry defect (eps) | reference | worst vs reference | "
            "rise of non-increasing data | extra extrema | max sub-steps | failed calls |\n");
-    printf("|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
+    tbl_len += (size_t)sprintf(tbl + tbl_len, "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
 }
 static void print_row(const char *name, const rowfig *f, const char *refname)
 {
-    printf("| %s | %ld | %.2f | %.1f | %s | %.3g | %.3g | %d | %d | %d |\n", name, f->calls, f->mass, f->sym, refname,
+    tbl_len += (size_t)sprintf(tbl + tbl_len, "| %s | %ld | %.2f | %.1f | %s | %.3g | %.3g | %d | %d | %d |\n", name, f->calls, f->mass, f->sym, refname,
            f->ref, f->rise, f->extrema, f->maxsub, f->bad);
 }
 /* the generic bounds: mass 4 (n+2) (here n <= 64: 264 nz eps), symmetry <= 16 nz (n+2) eps */
@@ -176,7 +178,7 @@ int main(int argc, char **argv)
 
     /* 5. the capped regime: accuracy against the same call fully resolved */
     {
-        double worst_relaxed = 0.0, worst_eq = 0.0;
+        double worst_relaxed = 0.0, worst_eq = 0.0, worst_disc = 0.0;
         fig_init(&f);
         nz = 50;
         for (i = -3; i <= 3; i++)
@@ -215,10 +217,16 @@ int main(int argc, char **argv)
                 memcpy(ref, phi, sizeof(double) * (size_t)nz);
                 segremix_step(&q, nz, 1.0, 1.0, ref, NULL, work);
                 if (stab_max_diff(out, ref, nz) > worst_eq) worst_eq = stab_max_diff(out, ref, nz);
+                /* how far the resolved run itself is from the exact steady state: the
+                   first-order scheme's discretization error, which the jump inherits */
+                segremix_steady_state(nz, p.D / p.S, (double)(stab_sum(phi, nz) / nz), w);
+                if (stab_max_diff(ref, w, nz) > worst_disc) worst_disc = stab_max_diff(ref, w, nz);
                 free(work);
             }
         f.ref = worst_eq;
         print_row("EQUILIBRIUM at S dt/h = relax_after = 8, z0 = 1e-6 .. 1", &f, "same call fully resolved");
+        f.ref = worst_disc;
+        print_row("(the resolved calls of the row above)", &f, "exact steady state (3.4): the scheme's own error");
         check_generic("equilibrium shortcut", &f, nz);
         /* the shortcut's own claim: within e^{-8 pi} of the resolved state, plus the resolved
            run's own splitting error, which is not the shortcut's: printed, not asserted */
@@ -346,5 +354,6 @@ int main(int argc, char **argv)
         }
         free(work);
     }
+    fputs(tbl, stdout);
     return test_summary(argv[0]);
 }

@@ -633,6 +633,37 @@ static void row_extreme_finite(void)
     free(out);
 }
 
+/* ---- row: thin fronts give diffusion numbers far beyond 1e12 (h = 1e-9 m, D = 1e-6 m^2/s,
+ * dt = 0.01 s, nz = 50: 2.5e13; the depth row reaches 1e19). Both orders, Dnum up to 1e24:
+ * bounded, conservative, monotone data stay monotone, symmetric. Found with order 2: the
+ * ARS(2,2,2) stage formed tau B(U2) explicitly as r (u_{k+1} - u_k), which multiplies the
+ * round-off of a nearly uniform U2 by r. ---- */
+static void row_thin_front_orders(void)
+{
+    int nz = 50, i, j, pr, order;
+    double *phi = stab_alloc(50), *out = stab_alloc(50);
+    for (order = 1; order <= 2; order++) {
+#ifdef SEGREMIX_NO_ORDER2
+        if (order == 2) break;
+#endif
+        for (i = -3; i <= 24; i += 3)
+            for (j = -3; j <= 6; j += 3)
+                for (pr = 0; pr < STAB_NPROFILES; pr++) {
+                    segremix_params p = segremix_params_default(pow(10.0, (double)j) / nz, pow(10.0, (double)i) / (nz * nz));
+                    char row[96];
+                    p.order = order;
+                    sprintf(row, "order %d Dnum=1e%d C=1e%d %s", order, i, j, stab_profile_name(pr));
+                    stab_profile(pr, phi, nz, 41u + (unsigned)pr);
+                    call_checked(row, &p, nz, 1.0, 1.0, phi, NULL, out);
+                    if (stab_max_rise(phi, nz) == 0.0)
+                        CHECK(stab_max_rise(out, nz) <= 4.0 * STAB_EPS, "%s: non-increasing stays non-increasing (rise %.3g)",
+                              row, stab_max_rise(out, nz));
+                }
+    }
+    free(phi);
+    free(out);
+}
+
 int main(int argc, char **argv)
 {
     test_init(argc, argv);
@@ -647,6 +678,7 @@ int main(int argc, char **argv)
     row_small_and_large_nz();
     row_host_w();
     row_extreme_finite();
+    row_thin_front_orders();
     printf("  worst mass change %.2f nz eps, worst symmetry %.2f eps, worst rise %.3g\n", worst_mass, worst_sym,
            worst_rise);
     return test_summary(argv[0]);

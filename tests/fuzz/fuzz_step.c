@@ -12,6 +12,7 @@
  *    substeps <= max_substeps; a pure column stays pure bit for bit; a uniform column
  *    without w comes out non-increasing in z; the flipped problem (phi -> 1-phi,
  *    column and w reversed) gives the flipped result within 32 (n+2) eps + 32 nz eps.
+ * The same bytes also drive segremix_steady_state (see fz_steady).
  * Any violation prints the decoded case and aborts, so libFuzzer saves the input. */
 #define SEGREMIX_IMPLEMENTATION
 #include "segremix.h"
@@ -95,11 +96,52 @@ static int fz_valid(const segremix_params *p, int nz, double h, double dt, const
     return SEGREMIX_OK;
 }
 
+/* segremix_steady_state on the same bytes: code, untouched on error, and on success
+ * bounds, the mean (16 nz eps), non-increasing, and the mirror phim -> 1 - phim. */
+static void fz_steady(const uint8_t *data, size_t size)
+{
+    static double a[FZ_MAXNZ], b[FZ_MAXNZ], snap[FZ_MAXNZ];
+    reader r;
+    int nz, rc, k, valid;
+    double z0, phim, mean = 0.0, e;
+    r.d = data; r.n = size; r.i = 0;
+    nz = 1 + (int)(rd8(&r) % FZ_MAXNZ);
+    z0 = rdparam(&r);
+    phim = rdphi(&r, SEGREMIX_PHI_TOL);
+    valid = !(z0 != z0) && z0 >= 0 && fz_finite(phim) && phim >= -SEGREMIX_PHI_TOL && phim <= 1 + SEGREMIX_PHI_TOL;
+    for (k = 0; k < nz; k++) a[k] = snap[k] = 0.25 + k;
+    rc = segremix_steady_state(nz, z0, phim, a);
+    if ((rc == SEGREMIX_OK) != valid) {
+        fprintf(stderr, "steady_state nz=%d z0=%.17g phim=%.17g: rc %d, valid %d\n", nz, z0, phim, rc, valid);
+        abort();
+    }
+    if (rc != SEGREMIX_OK) {
+        if (memcmp(a, snap, sizeof(double) * (size_t)nz) != 0) { fprintf(stderr, "steady_state wrote on error\n"); abort(); }
+        return;
+    }
+    phim = phim < 0 ? 0.0 : (phim > 1 ? 1.0 : phim);
+    for (k = 0; k < nz; k++) mean += a[k];
+    mean /= nz;
+    if (!stab_in_unit(a, nz) || fabs(mean - phim) > 16.0 * nz * STAB_EPS || stab_max_rise(a, nz) > 0.0) {
+        fprintf(stderr, "steady_state nz=%d z0=%.17g phim=%.17g: bounds/mean %.3g/rise %.3g\n", nz, z0, phim, mean - phim,
+                stab_max_rise(a, nz));
+        abort();
+    }
+    rc = segremix_steady_state(nz, z0, 1.0 - phim, b);
+    e = stab_sym_err(a, b, nz);
+    if (rc != SEGREMIX_OK || e > 16.0 * nz * STAB_EPS) {
+        fprintf(stderr, "steady_state nz=%d z0=%.17g phim=%.17g: mirror defect %.3g\n", nz, z0, phim, e);
+        abort();
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static double phi0[FZ_MAXNZ], phi[FZ_MAXNZ], flip[FZ_MAXNZ], wbuf[FZ_MAXNZ + 1], wflip[FZ_MAXNZ + 1];
-    static unsigned char work[4 * (FZ_MAXNZ + 1) * sizeof(double) + 64], snap[sizeof work];
+    /* room for any scheme's workspace (order 2 needs 8 arrays); checked below */
+    static double workd[16 * (FZ_MAXNZ + 1) + 8], snapd[sizeof workd / sizeof(double)];
+    unsigned char *work = (unsigned char *)workd, *snap = (unsigned char *)snapd;
     static double phisnap[FZ_MAXNZ], wsnap[FZ_MAXNZ + 1];
     reader r;
     segremix_params p;
@@ -109,6 +151,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double h, dt;
     size_t ws;
     unsigned m;
+    fz_steady(data, size);
     r.d = data; r.n = size; r.i = 0;
     m = rd8(&r);
     nz = m < 32 ? 1 + (int)(m % 3) : 1 + (int)(m % FZ_MAXNZ);
@@ -133,9 +176,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     memcpy(phi, phi0, sizeof(double) * (size_t)nz);
     ws = segremix_work_size(nz);
-    memset(work, 0xA5, sizeof work);
+    if (ws > sizeof workd) { fprintf(stderr, "harness: workspace %lu > buffer\n", (unsigned long)ws); abort(); }
+    memset(work, 0xA5, sizeof workd);
     memset(&st, 0x5A, sizeof st);
-    memcpy(snap, work, sizeof work);
+    memcpy(snap, work, sizeof workd);
     memcpy(&stsnap, &st, sizeof st);
     if (w) memcpy(wsnap, wbuf, sizeof(double) * (size_t)(nz + 1));
     memcpy(phisnap, phi0, sizeof(double) * (size_t)nz);
@@ -147,7 +191,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (valid != SEGREMIX_OK && rc == SEGREMIX_OK) FZ_FAIL("invalid arguments (rule %d) accepted", valid);
     if (rc != SEGREMIX_OK) {
         if (memcmp(phi, phisnap, sizeof(double) * (size_t)nz) != 0) FZ_FAIL("phi written on error %d", rc);
-        if (memcmp(work, snap, sizeof work) != 0) FZ_FAIL("work written on error %d", rc);
+        if (memcmp(work, snap, sizeof workd) != 0) FZ_FAIL("work written on error %d", rc);
         if (memcmp(&st, &stsnap, sizeof st) != 0) FZ_FAIL("stats written on error %d", rc);
         if (w && memcmp(wbuf, wsnap, sizeof(double) * (size_t)(nz + 1)) != 0) FZ_FAIL("w written");
         return 0;

@@ -788,19 +788,6 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
     for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
 }
 
-/* out = flux-form explicit diffusion increment r (x_{k+1} - 2 x_k + x_{k-1}), Neumann ends. */
-static void segremix__diff_incr(int nz, double r, const double *x, double *out)
-{
-    int k;
-    double qb = 0.0;
-    for (k = 0; k < nz - 1; k++) {
-        double qt = r * (x[k + 1] - x[k]);
-        out[k] = qt - qb;
-        qb = qt;
-    }
-    out[nz - 1] = -qb;
-}
-
 /* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
    explicit MUSCL-Godunov segregation, implicit L-stable diffusion, second order, unsplit,
    and a steady state of the full discrete operator is a fixed point (no splitting error
@@ -824,9 +811,13 @@ static void segremix__ars222(int nz, double c, double r, double *u, const double
     for (k = 0; k < nz; k++) a0[k] -= save[k];
     for (k = 0; k < nz; k++) u2[k] = save[k] + gam * a0[k];
     segremix__be_solve(nz, inv, u2, q);
+    /* tau B(U2) from the stage's own fluxes: U2 = Y + gamma tau B(U2), and the solve gave
+       U2 - Y = q_{k+1} - q_k. Forming it as r (U2_{k+1} - U2_k) instead multiplies the
+       round-off of a nearly uniform U2 by r (mass lost ~ r eps^2: 2.5e4 nz eps at
+       D tau/dz^2 = 1e21). */
+    for (k = 0; k < nz; k++) b2[k] = (q[k + 1] - q[k]) / gam;
     segremix__muscl(nz, c, u2, a2);
     for (k = 0; k < nz; k++) a2[k] -= u2[k];
-    segremix__diff_incr(nz, r, u2, b2);
     for (k = 0; k < nz; k++)
         u[k] = save[k] + del * a0[k] + (1.0 - del) * a2[k] + (1.0 - gam) * b2[k];
     segremix__be_solve(nz, inv, u, q);

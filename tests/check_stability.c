@@ -14,6 +14,7 @@
 #include <time.h>
 
 static int table_only = 0;
+static double g_thr = 4.0 * STAB_EPS; /* round-off allowance of a difference (extrema count) */
 typedef struct rowfig {
     double mass;  /* worst |mass change| / (nz eps) */
     double sym;   /* worst symmetry defect / eps */
@@ -69,7 +70,7 @@ static segremix_stats run(rowfig *f, const segremix_params *p, int nz, double h,
     se = stab_sym_err(out, flip, nz) / STAB_EPS;
     if (se > f->sym) f->sym = se;
     if (!w) {
-        int e = stab_sign_changes(out, nz, 4.0 * STAB_EPS) - stab_sign_changes(phi0, nz, 4.0 * STAB_EPS) - 2;
+        int e = stab_sign_changes(out, nz, g_thr) - stab_sign_changes(phi0, nz, g_thr) - 2;
         if (e > f->extrema) f->extrema = e;
         if (stab_max_rise(phi0, nz) == 0.0 && stab_max_rise(out, nz) > f->rise) f->rise = stab_max_rise(out, nz);
     }
@@ -175,6 +176,36 @@ int main(int argc, char **argv)
             }
     print_row("D dt nz^2/h^2 = 1e-3 .. 1e12 x S dt nz/h = 1e-3 .. 1e6", &f, "steady state, own mean (equilibrium calls)");
     check_generic("sweep", &f, nz);
+
+    /* 4b. thin fronts: diffusion numbers to 1e24, both orders. The rise allowance is
+       4 eps (1 + nz/4): the solve's face fluxes reach nz/4 (see test_extreme). */
+    {
+        int order;
+        for (order = 1; order <= 2; order++) {
+#ifdef SEGREMIX_NO_ORDER2
+            if (order == 2) break;
+#endif
+            fig_init(&f);
+            nz = 50;
+            g_thr = 4.0 * (1.0 + nz / 4.0) * STAB_EPS;
+            for (i = -3; i <= 24; i += 3)
+                for (j = -3; j <= 6; j += 3)
+                    for (pr = 0; pr < STAB_NPROFILES; pr++) {
+                        segremix_params p = segremix_params_default(pow(10.0, j) / nz, pow(10.0, i) / (nz * nz));
+                        p.order = order;
+                        stab_profile(pr, phi, nz, 12u);
+                        run(&f, &p, nz, 1.0, 1.0, phi, NULL, out);
+                    }
+            print_row(order == 1 ? "order 1, D number 1e-3 .. 1e24 x C 1e-3 .. 1e6" : "order 2, D number 1e-3 .. 1e24 x C 1e-3 .. 1e6",
+                      &f, "-");
+            {
+                double keep = f.rise;
+                f.rise = keep <= 4.0 * (1.0 + nz / 4.0) * STAB_EPS ? 0.0 : keep;
+                check_generic(order == 1 ? "thin fronts, order 1" : "thin fronts, order 2", &f, nz);
+            }
+            g_thr = 4.0 * STAB_EPS;
+        }
+    }
 
     /* 5. the capped regime: accuracy against the same call fully resolved */
     {

@@ -70,10 +70,11 @@
         exact cell averages of the steady state (3.4) with its own mean: every initial
         state has then relaxed to within e^{-8 pi} (diffusive decay) or has finished
         segregating (D = 0 needs at most 2h/S). If more than params.max_substeps sub-steps
-        (default 64) would be needed, max_substeps are done and the rest of the step is an
-        exponential relaxation towards that steady state, phi <- phi_s + theta (phi - phi_s)
-        with theta = exp(-(pi S/h + pi^2 D/h^2) t_rest). The work of one call is therefore
-        capped at max_substeps flux passes and tridiagonal solves plus O(nz).
+        (default 64) would be needed below that, the column is remapped exactly onto
+        nz/m layers, m = ceil(n/max_substeps), stepped there by the same scheme with at
+        most max_substeps sub-steps, and remapped back: bounded, conservative, no new
+        extrema, only coarser for that call. The work of one call is therefore capped at
+        max_substeps flux passes and tridiagonal solves plus O(nz).
      Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
@@ -134,7 +135,7 @@ enum {
 /* How a call advanced the column (segremix_stats.regime). */
 enum {
     SEGREMIX_REGIME_EXPLICIT = 0,    /* all sub-steps done (or nothing to do) */
-    SEGREMIX_REGIME_RELAXED = 1,     /* max_substeps done, then relaxed towards the steady state */
+    SEGREMIX_REGIME_COARSE = 1,      /* too stiff for max_substeps: stepped on a coarser grid */
     SEGREMIX_REGIME_EQUILIBRIUM = 2  /* set to the steady state (3.4) with the column's own mean */
 };
 
@@ -168,7 +169,7 @@ typedef struct segremix_params {
 typedef struct segremix_stats {
     int substeps;   /* segregation sub-steps performed */
     int regime;     /* SEGREMIX_REGIME_* */
-    double relax;   /* theta of the relaxation (1 when none, 0 at equilibrium) */
+    int coarsen;    /* the grid was coarsened by this factor (1: not at all; nz: equilibrium) */
 } segremix_stats;
 
 /* segremix_params_default: the parameters above with segregation velocity S and
@@ -234,6 +235,91 @@ SEGREMIX_DEF const char *segremix_result_string(int code);
 
 /* ==== host helpers: declarations ==== */
 #ifndef SEGREMIX_NO_HOST
+/* What every shallow-flow host writes around segremix_step, so it need not.
+   Conventions as in the core: layer 0 is the base, nz uniform sigma layers,
+   zeta = z/h in [0,1]; velocities are the host's (any consistent units).
+   All return SEGREMIX_OK or a negative SEGREMIX_ERR_* code; on error no
+   output is written. Pure functions of their arguments: thread-safe. */
+
+/* Shapes u(zeta)/ubar of the downslope velocity through the depth. */
+#define SEGREMIX_PROFILE_PLUG    0  /* u = ubar                                  */
+#define SEGREMIX_PROFILE_LINEAR  1  /* u = ubar (alpha + 2(1-alpha) zeta), Gray & Kokelaar (2010) */
+#define SEGREMIX_PROFILE_BAGNOLD 2  /* u = ubar (5/3)(1 - (1-zeta)^(3/2)), no slip                */
+
+/* segremix_profile_layers: layer averages of a velocity-profile shape.
+   [in]  kind   SEGREMIX_PROFILE_PLUG, _LINEAR or _BAGNOLD
+   [in]  alpha  LINEAR only: basal slip u(0)/ubar, in [0,1] (1 = plug,
+                0 = simple shear); ignored by the other kinds
+   [in]  nz     number of layers, >= 1
+   [out] f      nz values: f[k] = average of u/ubar over layer k (exact for
+                each shape), so layer k moves at ubar*f[k]; sum(f)/nz = 1 to
+                round-off, hence sum over layers of (h/nz) ubar f[k] = h ubar.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE (nz < 1) or
+   SEGREMIX_ERR_PARAMS (unknown kind, alpha not in [0,1]). */
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f);
+
+/* segremix_sigma_flux: the sigma-coordinate face flux w that a host's
+   horizontal step implies, in the form segremix_step takes.
+   A host that moves layer k horizontally with volume flux q_k (per unit
+   width: thickness times velocity) changes its thickness at the rate
+   -div[k], div[k] = dq_k/dx (1-D: (q_k(x+dx/2) - q_k(x-dx/2))/dx; 2-D: add
+   the y part). The sigma layers must stay uniform, h_new/nz each, so mass
+   crosses the layer interfaces with the upward volume flux
+       w[0] = 0,  w[k+1] = w[k] + (mean(div) - div[k]),  w[nz] = 0,
+   the discrete form of the flux through the sigma surface zeta,
+   W(zeta) = zeta d(h ubar)/dx - d(h ubar F(zeta))/dx with F = int_0^zeta f:
+   exact at the faces when div comes from exact layer averages f[k]. After a host step of length dt, h_new = h_old -
+   dt*sum_k div[k], and layer k of the host's transported state has the
+   thickness h_old/nz - dt*div[k] = h_new/nz + dt*(w[k+1]-w[k]): exactly the
+   intermediate layers on which segremix_step(..., h_new, dt, phi, w, ...)
+   expects phi (w does not depend on dt).
+   [in]  nz   number of layers, >= 1
+   [in]  div  nz values, horizontal divergence of the layer volume fluxes
+              (length/time: flux per unit width over length), layer 0 = base
+   [out] w    nz+1 face values (length/time), w[0] = w[nz] = 0 exactly.
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_W (a non-finite div). Plug flow with a flat surface gives
+   w = 0 (pass NULL to segremix_step instead). */
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
+
+/* segremix_layer_thickness: the intermediate layer thicknesses
+   t[k] = h/nz + dt*(w[k+1]-w[k]) (w[0], w[nz] taken as 0) on which
+   segremix_step reads phi. A conservative host divides its transported
+   small-particle content of layer k by t[k] to get the phi to pass.
+   [in]  nz, h, dt  as for segremix_step (h >= 0, dt >= 0, finite)
+   [in, optional] w nz+1 face fluxes, or NULL (then t[k] = h/nz)
+   [out] t          nz thicknesses (units of h)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
+   some t[k] <= 0 while h > 0: the host's step is too long for its shear). */
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t);
+
+/* segremix_column_flux: depth average of f*phi, (1/nz) sum_k f[k] phi[k].
+   With f from segremix_profile_layers, the depth-integrated downslope flux
+   of small particles is h*ubar*(*fphi); with f = NULL it is the column
+   mean of phi (the small-particle volume per unit area is h*(*fphi)).
+   [in]  nz    number of layers, >= 1
+   [in]  phi   nz concentrations in [0,1], layer 0 = base
+   [in, optional] f  nz profile weights, or NULL for 1 (plug)
+   [out] fphi  the average (dimensionless, times ubar for a velocity)
+   Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
+   SEGREMIX_ERR_PHI (phi not finite or outside [0,1] beyond SEGREMIX_PHI_TOL),
+   SEGREMIX_ERR_PARAMS (non-finite f). */
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi);
+
+/* segremix_column_mean: (1/nz) sum_k phi[k], the depth-averaged small-
+   particle fraction. Same as segremix_column_flux with f = NULL. */
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean);
+
+/* segremix_column_equilibrium: set phi to the steady state of eq. (3.4)
+   that the column relaxes to, keeping its mean: z0 = D/(S h) from p
+   (z0 = +inf when S = 0: uniform). Use it to initialise a settled flow.
+   [in]     p    parameters (S, D used), h >= 0 the depth (units of S, D)
+   [in,out] phi  nz concentrations; untouched when h == 0 or nz == 1
+   Returns SEGREMIX_OK or the codes of segremix_column_mean and
+   segremix_steady_state; SEGREMIX_ERR_PARAMS for bad S, D;
+   SEGREMIX_ERR_DEPTH for h < 0 or not finite. */
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi);
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: declarations ==== */
@@ -334,12 +420,14 @@ SEGREMIX_DEF segremix_params segremix_params_default(double S, double D)
     return p;
 }
 
-/* Workspace: arrays of nz+1 doubles (pivots, face fluxes, scratch; order 2 needs more). */
+/* Workspace: arrays of nz+1 doubles: three for the call (values, two face lists) and
+   SEGREMIX__NINNER for the sub-steps (pivots and fluxes; order 2 needs its stages). */
 #ifdef SEGREMIX_NO_ORDER2
-#define SEGREMIX__NARR 4
+#define SEGREMIX__NINNER 2
 #else
-#define SEGREMIX__NARR 8
+#define SEGREMIX__NINNER 8
 #endif
+#define SEGREMIX__NARR (3 + SEGREMIX__NINNER)
 
 SEGREMIX_DEF size_t segremix_work_size(int nz)
 {
@@ -539,37 +627,37 @@ static void segremix__bound(int nz, double *phi)
     }
 }
 
-/* Height of face j of the host's intermediate layers: j dz + dt w[j] inside, 0 and
-   nz dz at the impermeable ends. */
-static double segremix__iface(int nz, double dz, double dt, const double *w, int j)
-{
-    return j <= 0 ? 0.0 : j >= nz ? (double)nz * dz : (double)j * dz + dt * w[j];
-}
-
-/* Conservative remap from the intermediate layers onto the uniform layers, exact for
-   piecewise-constant data: new phi_k = phi*_k + (1/dz) sum over the other intermediate
-   layers i that overlap layer k of overlap * (phi*_i - phi*_k). Written as deviations so
-   that a uniform column stays uniform bit for bit. The two partitions of [0, h] overlap
-   in at most 2 nz - 1 pairs, so this is O(nz) for any w. */
-static void segremix__remap(int nz, double dz, double dt, const double *w, double *phi,
-                            double *out)
+/* Conservative remap of piecewise-constant data from na layers with faces fa[0..na]
+   and values va onto nb uniform layers of thickness db (faces k db, fa[na] = nb db).
+   Exact layer averages, written as deviations from the value of largest overlap (a
+   choice that mirrors under z -> h - z, so the symmetry holds to round-off), so that
+   uniform data come out uniform bit for bit. The partitions overlap in at most
+   na + nb - 1 pieces: O(na + nb). */
+static void segremix__remap(int na, const double *fa, const double *va, int nb, double db,
+                            double *vb)
 {
     int k, i = 0;
-    for (k = 0; k < nz; k++) {
-        double lo = (double)k * dz, hi = (double)(k + 1) * dz, acc = 0.0;
-        int j;
-        while (i < nz - 1 && segremix__iface(nz, dz, dt, w, i + 1) <= lo) i++;
-        for (j = i; j < nz; j++) {
-            double zb = segremix__iface(nz, dz, dt, w, j), zt, ov;
-            if (zb >= hi) break;
-            if (j == k) continue;
-            zt = segremix__iface(nz, dz, dt, w, j + 1);
-            ov = segremix__min(zt, hi) - segremix__max(zb, lo);
-            if (ov > 0.0) acc += ov * (phi[j] - phi[k]);
+    for (k = 0; k < nb; k++) {
+        double lo = (double)k * db, hi = (double)(k + 1) * db, best = -1.0, ref, acc = 0.0;
+        int j, jm = i;
+        while (i < na - 1 && fa[i + 1] <= lo) i++;
+        for (j = i; j < na && fa[j] < hi; j++) {
+            double ov = segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo);
+            if (ov > best) { best = ov; jm = j; }
         }
-        out[k] = phi[k] + acc / dz;
+        ref = va[jm];
+        for (j = i; j < na && fa[j] < hi; j++)
+            if (j != jm) acc += (segremix__min(fa[j + 1], hi) - segremix__max(fa[j], lo)) * (va[j] - ref);
+        vb[k] = ref + acc / db;
     }
-    memcpy(phi, out, (size_t)nz * sizeof(double));
+}
+
+/* Faces k (h/n) of n uniform layers of [0, h]. */
+static void segremix__faces(int n, double h, double *f)
+{
+    int k;
+    double d = h / (double)n;
+    for (k = 0; k <= n; k++) f[k] = (double)k * d;
 }
 
 static int segremix__overlap(const void *a, size_t na, const void *b, size_t nb)
@@ -658,70 +746,93 @@ static void segremix__equilibrium(int nz, double z0, double *phi, double *tmp)
 static void segremix__order2(int nz, double c, double r, int nsub, double *phi, double *ws);
 #endif
 
+/* nsub sub-steps of the chosen order on n uniform layers; c = S tau/dz, r = D tau/dz^2.
+   ws: SEGREMIX__NINNER arrays of n+1 doubles. */
+static void segremix__substeps(int order, int n, double c, double r, int nsub, double *phi,
+                               double *ws)
+{
+    int s;
+#ifndef SEGREMIX_NO_ORDER2
+    if (order == 2) {
+        segremix__order2(n, c, r, nsub, phi, ws);
+        return;
+    }
+#else
+    (void)order;
+#endif
+    if (r > 0.0) segremix__be_pivots(n, r, ws);
+    for (s = 0; s < nsub; s++) {
+        if (c > 0.0) segremix__seg1(n, c, phi);
+        if (r > 0.0) segremix__be_solve(n, ws, phi, ws + (n + 1));
+    }
+}
+
 static void segremix__advance(const segremix_params *p, int nz, double h, double dt,
                               double *phi, const double *w, double *ws, segremix_stats *st)
 {
-    int k, nsub = 0;
+    int k, nsub;
     double dz = h / (double)nz;
-    double *inv = ws, *q = ws + (nz + 1), *tmp = ws + 2 * (nz + 1);
+    double cour = p->order == 2 ? 0.5 * p->courant : p->courant, need, m;
+    /* outer arrays: values and two face lists; the sub-steps get the rest */
+    double *vals = ws, *fa = ws + (nz + 1), *fb = ws + 2 * (nz + 1), *inner = ws + 3 * (nz + 1);
     st->substeps = 0;
     st->regime = SEGREMIX_REGIME_EXPLICIT;
-    st->relax = 1.0;
+    st->coarsen = 1;
     for (k = 0; k < nz; k++) phi[k] = segremix__min(1.0, segremix__max(0.0, phi[k]));
-    /* layers thinner than DBL_MIN: subnormal lengths carry too few bits for the remap
-       and the Courant numbers, so such a column is treated like h == 0 */
-    if (h == 0.0 || dt == 0.0 || nz == 1 || dz < DBL_MIN) return;
-    if (w) segremix__remap(nz, dz, dt, w, phi, tmp);
-    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
-    if (p->S > 0.0 && p->S * dt / h >= p->relax_after) {
-        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
-        st->relax = 0.0;
-        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, tmp);
-        segremix__bound(nz, phi);
+    if (h == 0.0 || dt == 0.0 || nz == 1) return;
+    if (!(dz >= DBL_MIN)) {
+        /* h/nz underflows (h below nz times the smallest double), or is subnormal, with
+           too few bits for the remap and the Courant numbers (the fuzzer found 2e-4 of
+           the mass lost at h = 5e-320 with w): the layers have no thickness to tell
+           apart, so the column is mixed to its mean */
+        double mean = segremix__min(1.0, segremix__max(0.0, segremix__sum(nz, phi) / (double)nz));
+        for (k = 0; k < nz; k++) phi[k] = mean;
         return;
     }
-    {
-        double cour = p->order == 2 ? 0.5 * p->courant : p->courant;
-        double need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
-        double tau, rest = 0.0, c, r;
-        if (need < 1.0) need = 1.0;
-        if (need <= (double)p->max_substeps) {
-            nsub = (int)need;
-            tau = dt / (double)nsub;
-            c = p->S * tau / dz;
-            r = p->D * tau / (dz * dz);
-        } else {
-            nsub = p->max_substeps;
-            tau = cour * dz / p->S;
-            rest = dt - (double)nsub * tau;
-            /* c and r from the ratios, not via tau/dz: dz = h/nz may underflow to 0 */
-            c = cour;
-            r = p->D > 0.0 ? (p->D / p->S) * (cour / dz) : 0.0;
-        }
+    if (w) {
+        for (k = 0; k < nz; k++) fa[k] = (double)k * dz + (k ? dt * w[k] : 0.0);
+        fa[nz] = (double)nz * dz;
+        segremix__remap(nz, fa, phi, nz, dz, vals);
+        memcpy(phi, vals, (size_t)nz * sizeof(double));
+    }
+    if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
+    need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
+    if (need < 1.0) need = 1.0;
+    m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    if (m > 0.5 * (double)nz) {
+        /* even two layers would need more than max_substeps at this Courant number: let
+           it rise to the scheme's stability limit before giving up to the steady state */
+        cour = p->order == 2 ? 0.5 : 1.0;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
+        m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
+    }
+    if ((p->S > 0.0 && p->S * dt / h >= p->relax_after) || m > 0.5 * (double)nz) {
+        st->regime = SEGREMIX_REGIME_EQUILIBRIUM;
+        st->coarsen = nz;
+        segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, phi, vals);
+    } else if (m == 1.0) {
+        double tau = dt / need;
+        nsub = (int)need;
         st->substeps = p->S > 0.0 ? nsub : 0;
-#ifndef SEGREMIX_NO_ORDER2
-        if (p->order == 2)
-            segremix__order2(nz, c, r, nsub, phi, ws);
-        else
-#endif
-        {
-            int n;
-            if (r > 0.0) segremix__be_pivots(nz, r, inv);
-            for (n = 0; n < nsub; n++) {
-                if (c > 0.0) segremix__seg1(nz, c, phi);
-                if (r > 0.0) segremix__be_solve(nz, inv, phi, q);
-            }
-        }
-        if (rest > 0.0) {
-            double rate = SEGREMIX__PI * p->S / h, theta, *eq = ws + 3 * (nz + 1);
-            if (p->D > 0.0) rate += SEGREMIX__PI * SEGREMIX__PI * p->D / (h * h); /* h*h may be 0 */
-            theta = SEGREMIX_EXP(-rate * rest);
-            memcpy(eq, phi, (size_t)nz * sizeof(double));
-            segremix__equilibrium(nz, p->D > 0.0 ? p->D / (p->S * h) : 0.0, eq, tmp);
-            for (k = 0; k < nz; k++) phi[k] = eq[k] + theta * (phi[k] - eq[k]);
-            st->regime = SEGREMIX_REGIME_RELAXED;
-            st->relax = theta;
-        }
+        segremix__substeps(p->order, nz, p->S * tau / dz, p->D * tau / dz / dz, nsub, phi, inner);
+    } else {
+        /* Too stiff for max_substeps on this grid: the same scheme on nc = nz/m layers,
+           where max_substeps are enough, between exact conservative remaps. Bounded,
+           conservative, no new extrema beyond the scheme's own; only resolution is lost. */
+        int nc = nz / (int)m;
+        double dzc = h / (double)nc, tau;
+        need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
+        if (need < 1.0) need = 1.0;
+        nsub = (int)need;
+        tau = dt / need;
+        segremix__faces(nz, h, fa);
+        segremix__faces(nc, h, fb);
+        segremix__remap(nz, fa, phi, nc, dzc, vals);
+        segremix__substeps(p->order, nc, p->S * tau / dzc, p->D * tau / dzc / dzc, nsub, vals, inner);
+        segremix__remap(nc, fb, vals, nz, dz, phi);
+        st->regime = SEGREMIX_REGIME_COARSE;
+        st->substeps = nsub;
+        st->coarsen = (int)m;
     }
     segremix__bound(nz, phi);
 }
@@ -853,6 +964,102 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *phi, 
 
 /* ==== host helpers: implementation ==== */
 #ifndef SEGREMIX_NO_HOST
+SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double *f)
+{
+    int k;
+    if (!f) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (kind != SEGREMIX_PROFILE_PLUG && kind != SEGREMIX_PROFILE_LINEAR &&
+        kind != SEGREMIX_PROFILE_BAGNOLD) return SEGREMIX_ERR_PARAMS;
+    if (kind == SEGREMIX_PROFILE_LINEAR && !(alpha >= 0.0 && alpha <= 1.0)) return SEGREMIX_ERR_PARAMS;
+    for (k = 0; k < nz; k++) {
+        double za = (double)k / (double)nz, zb = (double)(k + 1) / (double)nz;
+        if (kind == SEGREMIX_PROFILE_PLUG) f[k] = 1.0;
+        else if (kind == SEGREMIX_PROFILE_LINEAR) f[k] = alpha + (1.0 - alpha) * (za + zb);
+        else { /* mean of (5/3)(1-(1-z)^1.5) over [za,zb]: its integral is (5/3)(z + 0.4 (1-z)^2.5) */
+            double a = 1.0 - za, b = 1.0 - zb;
+            f[k] = (5.0 / 3.0) * (1.0 - 0.4 * (a * a * SEGREMIX_SQRT(a) - b * b * SEGREMIX_SQRT(b)) * (double)nz);
+        }
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
+{
+    int k;
+    double mean = 0.0;
+    if (!div || !w) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!segremix__finite(div[k])) return SEGREMIX_ERR_W;
+        mean += div[k];
+    }
+    if (!segremix__finite(mean)) return SEGREMIX_ERR_W;
+    mean /= (double)nz;
+    w[0] = 0.0;
+    for (k = 0; k + 1 < nz; k++) w[k + 1] = w[k] + (mean - div[k]);
+    w[nz] = 0.0; /* the telescoped sum is round-off here; the surface is a material surface */
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t)
+{
+    int k;
+    if (!t) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
+    if (w) {
+        for (k = 1; k < nz; k++) if (!segremix__finite(w[k])) return SEGREMIX_ERR_W;
+        for (k = 0; k < nz && h > 0.0; k++) {
+            double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
+            if (!(h / (double)nz + dt * (wr - wl) > 0.0)) return SEGREMIX_ERR_W;
+        }
+    }
+    for (k = 0; k < nz; k++) {
+        double wl = (w && k > 0) ? w[k] : 0.0, wr = (w && k + 1 < nz) ? w[k + 1] : 0.0;
+        t[k] = h / (double)nz + dt * (wr - wl);
+    }
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_flux(int nz, const double *phi, const double *f, double *fphi)
+{
+    int k;
+    double s = 0.0;
+    if (!phi || !fphi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    for (k = 0; k < nz; k++) {
+        if (!(phi[k] >= -SEGREMIX_PHI_TOL && phi[k] <= 1.0 + SEGREMIX_PHI_TOL)) return SEGREMIX_ERR_PHI;
+        if (f && !segremix__finite(f[k])) return SEGREMIX_ERR_PARAMS;
+        s += (f ? f[k] : 1.0) * phi[k];
+    }
+    *fphi = s / (double)nz;
+    return SEGREMIX_OK;
+}
+
+SEGREMIX_DEF int segremix_column_mean(int nz, const double *phi, double *mean)
+{
+    return segremix_column_flux(nz, phi, (const double *)0, mean);
+}
+
+SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, double h, double *phi)
+{
+    double m, z0;
+    int rc;
+    if (!p || !phi) return SEGREMIX_ERR_NULL;
+    if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (!(p->S >= 0.0) || !(p->D >= 0.0) || !segremix__finite(p->S) || !segremix__finite(p->D))
+        return SEGREMIX_ERR_PARAMS;
+    if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
+    rc = segremix_column_mean(nz, phi, &m);
+    if (rc != SEGREMIX_OK) return rc;
+    if (h == 0.0 || nz == 1) return SEGREMIX_OK;
+    if (m < 0.0) m = 0.0; /* within SEGREMIX_PHI_TOL of the range */
+    if (m > 1.0) m = 1.0;
+    z0 = p->S > 0.0 ? p->D / (p->S * h) : 1e300; /* no segregation: uniform */
+    return segremix_steady_state(nz, z0, m, phi);
+}
 #endif /* SEGREMIX_NO_HOST */
 
 /* ==== many columns: implementation ==== */

@@ -199,11 +199,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (w && memcmp(wbuf, wsnap, sizeof(double) * (size_t)(nz + 1)) != 0) FZ_FAIL("w written");
     if (!stab_in_unit(phi, nz)) FZ_FAIL("result outside [0,1] or not finite");
     if (st.substeps < 0 || st.substeps > p.max_substeps) FZ_FAIL("substeps %d over the cap", st.substeps);
-    if (h == 0.0 || dt == 0.0 || nz == 1 || h / nz < DBL_MIN) { /* documented: nothing done */
+    if (h == 0.0 || dt == 0.0 || nz == 1) { /* documented: nothing done */
         for (k = 0; k < nz; k++) {
             double c = phi0[k] < 0 ? 0.0 : (phi0[k] > 1 ? 1.0 : phi0[k]);
             if (phi[k] != c) FZ_FAIL("h, dt == 0 or nz == 1 changed phi[%d]", k);
         }
+        return 0;
+    }
+    if (h / nz < DBL_MIN) { /* layers too thin to represent: mixed to the mean */
+        long double m = 0.0L;
+        for (k = 0; k < nz; k++) m += (long double)(phi0[k] < 0 ? 0.0 : (phi0[k] > 1 ? 1.0 : phi0[k]));
+        m /= nz;
+        for (k = 0; k < nz; k++)
+            if (phi[k] != phi[0] || fabsl((long double)phi[k] - m) > 4.0L * STAB_EPS) FZ_FAIL("h/nz < DBL_MIN: not mixed at %d", k);
         return 0;
     }
     {

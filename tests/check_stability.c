@@ -230,9 +230,9 @@ int main(int argc, char **argv)
                     free(work);
                 }
         f.ref = worst_relaxed;
-        print_row("capped (RELAXED) calls, S dt nz/h = 60 .. 399", &f, "same call with max_substeps = 1e6");
-        check_generic("relaxed regime", &f, nz);
-        if (!table_only) printf("  relaxed regime: worst |phi - resolved| = %.3g\n", worst_relaxed);
+        print_row("capped (COARSE-grid) calls, S dt nz/h = 60 .. 399", &f, "same call with max_substeps = 1e6");
+        check_generic("coarse-grid regime", &f, nz);
+        if (!table_only) printf("  coarse-grid regime: worst |phi - resolved| = %.3g\n", worst_relaxed);
         /* equilibrium shortcut at exactly S dt/h = relax_after, against the resolved call */
         fig_init(&f);
         for (i = -3; i <= 3; i++)

@@ -365,6 +365,189 @@ static void misc(void)
           "result_string of an unknown code is not NULL");
 }
 
+#ifndef SEGREMIX_NO_HOST
+/* The host helpers: one bad argument at a time, code and untouched outputs. */
+static void bad_host(void)
+{
+    double nan = strtod("nan", NULL), inf = HUGE_VAL, tol = SEGREMIX_PHI_TOL;
+    double in[NZ + 1], out[NZ + 1], snap_in[NZ + 1], snap_out[NZ + 1], v, vsnap;
+    double bad4[4];
+    int i, rc;
+    char what[80];
+    segremix_params p;
+    bad4[0] = nan; bad4[1] = inf; bad4[2] = -inf; bad4[3] = -1.0;
+#define HOST_FILL()                                                                   \
+    do {                                                                              \
+        int q_;                                                                       \
+        for (q_ = 0; q_ <= NZ; q_++) { in[q_] = 0.3 + 0.02 * q_; out[q_] = -7.0 - q_; } \
+        memcpy(snap_in, in, sizeof in); memcpy(snap_out, out, sizeof out);            \
+        v = vsnap = -123.0;                                                           \
+    } while (0)
+#define HOST_EXPECT(what_, want_, call_)                                                               \
+    do {                                                                                               \
+        rc = call_;                                                                                    \
+        CHECK(rc == (want_), "%s: code %d (%s), want %d", what_, rc, segremix_result_string(rc), want_); \
+        CHECK(memcmp(in, snap_in, sizeof in) == 0 && memcmp(out, snap_out, sizeof out) == 0 && v == vsnap, \
+              "%s: inputs and outputs untouched bit for bit", what_);                                 \
+    } while (0)
+    /* profile_layers */
+    HOST_FILL();
+    HOST_EXPECT("profile_layers f NULL", SEGREMIX_ERR_NULL, segremix_profile_layers(SEGREMIX_PROFILE_PLUG, 0.5, NZ, NULL));
+    HOST_EXPECT("profile_layers nz 0", SEGREMIX_ERR_SIZE, segremix_profile_layers(SEGREMIX_PROFILE_PLUG, 0.5, 0, out));
+    HOST_EXPECT("profile_layers nz INT_MIN", SEGREMIX_ERR_SIZE, segremix_profile_layers(SEGREMIX_PROFILE_PLUG, 0.5, INT_MIN, out));
+    HOST_EXPECT("profile_layers kind 3", SEGREMIX_ERR_PARAMS, segremix_profile_layers(3, 0.5, NZ, out));
+    HOST_EXPECT("profile_layers kind -1", SEGREMIX_ERR_PARAMS, segremix_profile_layers(-1, 0.5, NZ, out));
+    for (i = 0; i < 4; i++) {
+        sprintf(what, "profile_layers LINEAR alpha %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_PARAMS, segremix_profile_layers(SEGREMIX_PROFILE_LINEAR, bad4[i], NZ, out));
+    }
+    HOST_EXPECT("profile_layers LINEAR alpha 1+eps", SEGREMIX_ERR_PARAMS,
+                segremix_profile_layers(SEGREMIX_PROFILE_LINEAR, 1.0000000000000002, NZ, out));
+    rc = segremix_profile_layers(SEGREMIX_PROFILE_BAGNOLD, nan, NZ, out);
+    CHECK(rc == SEGREMIX_OK, "profile_layers BAGNOLD ignores alpha = NaN (rc %d)", rc);
+    /* sigma_flux */
+    HOST_FILL();
+    HOST_EXPECT("sigma_flux div NULL", SEGREMIX_ERR_NULL, segremix_sigma_flux(NZ, NULL, out));
+    HOST_EXPECT("sigma_flux w NULL", SEGREMIX_ERR_NULL, segremix_sigma_flux(NZ, in, NULL));
+    HOST_EXPECT("sigma_flux nz 0", SEGREMIX_ERR_SIZE, segremix_sigma_flux(0, in, out));
+    HOST_EXPECT("sigma_flux nz -1", SEGREMIX_ERR_SIZE, segremix_sigma_flux(-1, in, out));
+    for (i = 0; i < 3; i++) {
+        HOST_FILL();
+        in[NZ / 2] = bad4[i];
+        memcpy(snap_in, in, sizeof in);
+        sprintf(what, "sigma_flux div[mid] %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_W, segremix_sigma_flux(NZ, in, out));
+    }
+    HOST_FILL();
+    in[0] = 1.7e308; in[1] = 1.7e308;
+    memcpy(snap_in, in, sizeof in);
+    HOST_EXPECT("sigma_flux div whose sum overflows", SEGREMIX_ERR_W, segremix_sigma_flux(NZ, in, out));
+    /* aliasing w == div: either refused untouched or the same result as separate arrays */
+    {
+        double ref[NZ + 1];
+        HOST_FILL();
+        segremix_sigma_flux(NZ, in, ref);
+        rc = segremix_sigma_flux(NZ, in, in);
+        CHECK((rc == SEGREMIX_ERR_ALIAS && memcmp(in, snap_in, sizeof in) == 0) ||
+                  (rc == SEGREMIX_OK && memcmp(in, ref, sizeof ref) == 0),
+              "sigma_flux with w == div: refused (ERR_ALIAS) or correct (rc %d, %s)", rc,
+              rc == 0 ? (memcmp(in, ref, sizeof ref) == 0 ? "same" : "WRONG RESULT") : "refused");
+    }
+    /* layer_thickness: w small enough that every layer is valid, except where a test breaks it */
+#undef HOST_FILL
+#define HOST_FILL()                                                                       \
+    do {                                                                                  \
+        int q_;                                                                           \
+        for (q_ = 0; q_ <= NZ; q_++) { in[q_] = 0.002 * sin(1.0 + q_); out[q_] = -7.0 - q_; } \
+        memcpy(snap_in, in, sizeof in); memcpy(snap_out, out, sizeof out);                \
+        v = vsnap = -123.0;                                                               \
+    } while (0)
+    HOST_FILL();
+    HOST_EXPECT("layer_thickness t NULL", SEGREMIX_ERR_NULL, segremix_layer_thickness(NZ, 1.0, 0.5, in, NULL));
+    HOST_EXPECT("layer_thickness nz 0", SEGREMIX_ERR_SIZE, segremix_layer_thickness(0, 1.0, 0.5, in, out));
+    for (i = 0; i < 4; i++) {
+        sprintf(what, "layer_thickness h %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_DEPTH, segremix_layer_thickness(NZ, bad4[i], 0.5, in, out));
+        sprintf(what, "layer_thickness dt %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_DT, segremix_layer_thickness(NZ, 1.0, bad4[i], in, out));
+    }
+    for (i = 0; i < 3; i++) {
+        HOST_FILL();
+        in[3] = bad4[i];
+        memcpy(snap_in, in, sizeof in);
+        sprintf(what, "layer_thickness w[3] %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_W, segremix_layer_thickness(NZ, 1.0, 0.5, in, out));
+    }
+    HOST_FILL();
+    in[5] = 0.0; in[6] = -(1.0 / NZ) / 0.5;
+    memcpy(snap_in, in, sizeof in);
+    HOST_EXPECT("layer_thickness zero layer", SEGREMIX_ERR_W, segremix_layer_thickness(NZ, 1.0, 0.5, in, out));
+    HOST_FILL();
+    in[0] = nan; in[NZ] = inf;
+    memcpy(snap_in, in, sizeof in);
+    rc = segremix_layer_thickness(NZ, 1.0, 0.5, in, out);
+    CHECK(rc == SEGREMIX_OK, "layer_thickness ignores w[0] = NaN, w[nz] = Inf (rc %d)", rc);
+    /* aliasing t = w + 1: t[0] would overwrite w[1] before it is read */
+    {
+        double ref[NZ + 1];
+        HOST_FILL();
+        segremix_layer_thickness(NZ, 1.0, 0.5, in, ref);
+        rc = segremix_layer_thickness(NZ, 1.0, 0.5, in, in + 1);
+        CHECK((rc == SEGREMIX_ERR_ALIAS && memcmp(in, snap_in, sizeof in) == 0) ||
+                  (rc == SEGREMIX_OK && memcmp(in + 1, ref, NZ * sizeof(double)) == 0),
+              "layer_thickness with t = w + 1: refused (ERR_ALIAS) or correct (rc %d, %s)", rc,
+              rc == 0 ? (memcmp(in + 1, ref, NZ * sizeof(double)) == 0 ? "same" : "WRONG RESULT") : "refused");
+    }
+    /* column_flux / column_mean */
+    HOST_FILL();
+    HOST_EXPECT("column_flux phi NULL", SEGREMIX_ERR_NULL, segremix_column_flux(NZ, NULL, out, &v));
+    HOST_EXPECT("column_flux fphi NULL", SEGREMIX_ERR_NULL, segremix_column_flux(NZ, in, out, NULL));
+    HOST_EXPECT("column_flux nz 0", SEGREMIX_ERR_SIZE, segremix_column_flux(0, in, out, &v));
+    HOST_EXPECT("column_mean mean NULL", SEGREMIX_ERR_NULL, segremix_column_mean(NZ, in, NULL));
+    HOST_EXPECT("column_mean nz -1", SEGREMIX_ERR_SIZE, segremix_column_mean(-1, in, &v));
+    {
+        double badphi[5];
+        badphi[0] = nan; badphi[1] = inf; badphi[2] = -inf; badphi[3] = -2.0 * tol; badphi[4] = 1.0 + 2.0 * tol;
+        for (i = 0; i < 5; i++) {
+            HOST_FILL();
+            in[NZ - 1] = badphi[i];
+            memcpy(snap_in, in, sizeof in);
+            sprintf(what, "column_flux phi %.17g", badphi[i]);
+            HOST_EXPECT(what, SEGREMIX_ERR_PHI, segremix_column_flux(NZ, in, NULL, &v));
+            sprintf(what, "column_mean phi %.17g", badphi[i]);
+            HOST_EXPECT(what, SEGREMIX_ERR_PHI, segremix_column_mean(NZ, in, &v));
+        }
+    }
+    for (i = 0; i < 3; i++) {
+        HOST_FILL();
+        out[2] = bad4[i];
+        memcpy(snap_out, out, sizeof out);
+        for (rc = 0; rc < NZ; rc++) in[rc] = 0.5;
+        memcpy(snap_in, in, sizeof in);
+        sprintf(what, "column_flux f[2] %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_PARAMS, segremix_column_flux(NZ, in, out, &v));
+    }
+    /* column_equilibrium */
+    HOST_FILL();
+    for (rc = 0; rc < NZ; rc++) in[rc] = 0.4;
+    memcpy(snap_in, in, sizeof in);
+    p = good_params();
+    HOST_EXPECT("column_equilibrium p NULL", SEGREMIX_ERR_NULL, segremix_column_equilibrium(NULL, NZ, 1.0, in));
+    HOST_EXPECT("column_equilibrium phi NULL", SEGREMIX_ERR_NULL, segremix_column_equilibrium(&p, NZ, 1.0, NULL));
+    HOST_EXPECT("column_equilibrium nz 0", SEGREMIX_ERR_SIZE, segremix_column_equilibrium(&p, 0, 1.0, in));
+    for (i = 0; i < 4; i++) {
+        p = good_params(); p.S = bad4[i];
+        sprintf(what, "column_equilibrium S %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_PARAMS, segremix_column_equilibrium(&p, NZ, 1.0, in));
+        p = good_params(); p.D = bad4[i];
+        sprintf(what, "column_equilibrium D %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_PARAMS, segremix_column_equilibrium(&p, NZ, 1.0, in));
+        p = good_params();
+        sprintf(what, "column_equilibrium h %g", bad4[i]);
+        HOST_EXPECT(what, SEGREMIX_ERR_DEPTH, segremix_column_equilibrium(&p, NZ, bad4[i], in));
+    }
+    in[4] = nan;
+    memcpy(snap_in, in, sizeof in);
+    HOST_EXPECT("column_equilibrium phi NaN", SEGREMIX_ERR_PHI, segremix_column_equilibrium(&p, NZ, 1.0, in));
+    /* valid extremes: S h underflows with D = 0 (z0 = 0/0 unless guarded), huge D/S */
+    {
+        static const double Ss[] = {1e-300, 1e-300, 1e300, 1e-300};
+        static const double Ds[] = {0.0, 1e300, 0.0, 1e-300};
+        static const double hs[] = {1e-300, 1e-300, 1e-300, 4.9406564584124654e-324};
+        for (i = 0; i < 4; i++) {
+            p = segremix_params_default(Ss[i], Ds[i]);
+            for (rc = 0; rc < NZ; rc++) in[rc] = 0.4;
+            rc = segremix_column_equilibrium(&p, NZ, hs[i], in);
+            CHECK(rc == SEGREMIX_OK && stab_in_unit(in, NZ),
+                  "column_equilibrium S=%g D=%g h=%g (valid): rc %d (%s), result in [0,1]", Ss[i], Ds[i], hs[i], rc,
+                  segremix_result_string(rc));
+        }
+    }
+#undef HOST_FILL
+#undef HOST_EXPECT
+}
+#endif
+
 int main(int argc, char **argv)
 {
     test_init(argc, argv);
@@ -372,5 +555,8 @@ int main(int argc, char **argv)
     bad_step(0);
     bad_steady();
     misc();
+#ifndef SEGREMIX_NO_HOST
+    bad_host();
+#endif
     return test_summary(argv[0]);
 }

@@ -278,7 +278,7 @@ SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double 
               (length/time: flux per unit width over length), layer 0 = base
    [out] w    nz+1 face values (length/time), w[0] = w[nz] = 0 exactly.
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
-   SEGREMIX_ERR_W (a non-finite div). Plug flow with a flat surface gives
+   SEGREMIX_ERR_W (a non-finite div), SEGREMIX_ERR_ALIAS (div and w overlap). Plug flow with a flat surface gives
    w = 0 (pass NULL to segremix_step instead). */
 SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
 
@@ -290,8 +290,9 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
    [in, optional] w nz+1 face fluxes, or NULL (then t[k] = h/nz)
    [out] t          nz thicknesses (units of h)
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
-   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
-   some t[k] <= 0 while h > 0: the host's step is too long for its shear). */
+   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, SEGREMIX_ERR_W (non-finite w or
+   some t[k] <= 0 while h > 0: the host's step is too long for its shear), or
+   SEGREMIX_ERR_ALIAS (w and t overlap). */
 SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t);
 
 /* segremix_column_flux: depth average of f*phi, (1/nz) sum_k f[k] phi[k].
@@ -990,6 +991,9 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
     double mean = 0.0;
     if (!div || !w) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
+    /* w[k+1] is written before div[k+1] is read: overlapping arrays give a wrong w */
+    if (segremix__overlap(div, (size_t)nz * sizeof(double), w, ((size_t)nz + 1) * sizeof(double)))
+        return SEGREMIX_ERR_ALIAS;
     for (k = 0; k < nz; k++) {
         if (!segremix__finite(div[k])) return SEGREMIX_ERR_W;
         mean += div[k];
@@ -1007,6 +1011,8 @@ SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const dou
     int k;
     if (!t) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (segremix__overlap(w, ((size_t)nz + 1) * sizeof(double), t, (size_t)nz * sizeof(double)))
+        return SEGREMIX_ERR_ALIAS;
     if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
     if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
     if (w) {
@@ -1057,7 +1063,8 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
     if (h == 0.0 || nz == 1) return SEGREMIX_OK;
     if (m < 0.0) m = 0.0; /* within SEGREMIX_PHI_TOL of the range */
     if (m > 1.0) m = 1.0;
-    z0 = p->S > 0.0 ? p->D / (p->S * h) : 1e300; /* no segregation: uniform */
+    /* no segregation: uniform; D = 0: sharp (S h may underflow, and 0/0 is NaN) */
+    z0 = p->S > 0.0 ? (p->D > 0.0 ? p->D / (p->S * h) : 0.0) : 1e300;
     return segremix_steady_state(nz, z0, m, phi);
 }
 #endif /* SEGREMIX_NO_HOST */

@@ -798,13 +798,16 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     }
     if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
     need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
-    if (need < 1.0) need = 1.0;
+    /* !(need >= 1) also catches 0/0: S dt and cour dz both underflowing (subnormal S, dt,
+       courant; found by the fuzzer) means c = S dt/dz < 1e-15, so one sub-step is right */
+    if (!(need >= 1.0)) need = 1.0;
     m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
     if (m > 0.5 * (double)nz) {
         /* even two layers would need more than max_substeps at this Courant number: let
            it rise to the scheme's stability limit before giving up to the steady state */
         cour = p->order == 2 ? 0.5 : 1.0;
         need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
+        if (!(need >= 1.0)) need = 1.0;
         m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
     }
     if ((p->S > 0.0 && p->S * dt / h >= p->relax_after) || m > 0.5 * (double)nz) {
@@ -823,7 +826,15 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
         int nc = nz / (int)m;
         double dzc = h / (double)nc, tau;
         need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
-        if (need < 1.0) need = 1.0;
+        if (!(need >= 1.0)) need = 1.0;
+        /* ceil of a quotient that is an integer in exact arithmetic can round up past the
+           cap (nz = 45, m = 5: ceil(9/0.9) = 11 > 10; found by the fuzzer): one layer fewer */
+        while (need > (double)p->max_substeps && nc > 1) {
+            nc--;
+            dzc = h / (double)nc;
+            need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
+            if (!(need >= 1.0)) need = 1.0;
+        }
         nsub = (int)need;
         tau = dt / need;
         segremix__faces(nz, h, fa);

@@ -209,7 +209,7 @@ int main(int argc, char **argv)
 
     /* 5. the capped regime: accuracy against the same call fully resolved */
     {
-        double worst_relaxed = 0.0, worst_eq = 0.0, worst_disc = 0.0;
+        double worst_relaxed = 0.0, worst_eq = 0.0, worst_disc = 0.0, worst_l1 = 0.0;
         fig_init(&f);
         nz = 50;
         for (i = -3; i <= 3; i++)
@@ -227,12 +227,19 @@ int main(int argc, char **argv)
                     memcpy(ref, phi, sizeof(double) * (size_t)nz);
                     segremix_step(&q, nz, 1.0, 1.0, ref, NULL, work);
                     if (st.regime == 1 && stab_max_diff(out, ref, nz) > worst_relaxed) worst_relaxed = stab_max_diff(out, ref, nz);
+                    if (st.regime == 1) {
+                        double l1 = 0.0;
+                        for (k = 0; k < nz; k++) l1 += fabs(out[k] - ref[k]) / nz;
+                        if (l1 > worst_l1) worst_l1 = l1;
+                    }
                     free(work);
                 }
         f.ref = worst_relaxed;
         print_row("capped (COARSE-grid) calls, S dt nz/h = 60 .. 399", &f, "same call with max_substeps = 1e6");
         check_generic("coarse-grid regime", &f, nz);
-        if (!table_only) printf("  coarse-grid regime: worst |phi - resolved| = %.3g\n", worst_relaxed);
+        if (!table_only)
+            printf("  coarse-grid regime: worst max |phi - resolved| = %.3g, worst mean |phi - resolved| = %.3g\n",
+                   worst_relaxed, worst_l1);
         /* equilibrium shortcut at exactly S dt/h = relax_after, against the resolved call */
         fig_init(&f);
         for (i = -3; i <= 3; i++)

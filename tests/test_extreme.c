@@ -625,6 +625,35 @@ static void row_extreme_finite(void)
         free(work);
     }
     {
+        /* found by the fuzzer: coarse grid nz = 45 -> 9 layers needed ceil(9/0.9) = 11 sub-steps
+         * (the quotient rounds to 10.000000000000002) with max_substeps = 10 */
+        segremix_params p = segremix_params_default(1.0, 0.0930572040929699);
+        segremix_stats st;
+        p.max_substeps = 10;
+        stab_profile(STAB_RANDOM, phi, 45, 3u);
+        st = call_checked("nz=45 coarse-grid cap", &p, 45, 0.00080584218776148179, 0.00080584218776148179, phi, NULL, out);
+        CHECK(st.substeps <= 10, "coarse grid: %d sub-steps within max_substeps = 10 (regime %d, coarsen %d)", st.substeps,
+              st.regime, st.coarsen);
+    }
+    {
+        /* found by the fuzzer: subnormal S, dt and courant make S dt and courant dz both
+         * underflow, the sub-step count 0/0 = NaN, and its conversion to int undefined */
+        segremix_params p = segremix_params_default(3.2593855349226583e-311, 3.5025699826949212e-310);
+        int order;
+        p.courant = 2.0771962422851861e-317;
+        p.max_substeps = 28;
+        for (order = 1; order <= 2; order++) {
+            char row[64];
+#ifdef SEGREMIX_NO_ORDER2
+            if (order == 2) break;
+#endif
+            p.order = order;
+            sprintf(row, "subnormal S, dt, courant (order %d)", order);
+            stab_profile(STAB_RANDOM, phi, nz, 3u);
+            call_checked(row, &p, nz, 1.9936661814829574e-305, 4.4990130391849221e-312, phi, NULL, out);
+        }
+    }
+    {
         /* a tiny Courant number: the sub-step count overflows any int. Even two layers
            would need more than max_substeps, so the call lets the Courant number rise to
            its stability limit (1 sub-step at S dt nz/h = 0.5) instead of jumping to the

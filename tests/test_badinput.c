@@ -548,6 +548,138 @@ static void bad_host(void)
 }
 #endif
 
+#ifndef SEGREMIX_NO_EXACT
+/* The exact solutions: one bad argument at a time; outputs (the struct, coef, phi) are
+ * filled with a pattern and compared bit for bit. */
+static void bad_exact(void)
+{
+    double nan = strtod("nan", NULL), inf = HUGE_VAL, tol = SEGREMIX_PHI_TOL;
+    segremix_exact s, ssnap, good;
+    double coef[64], csnap[64], phi[NZ], psnap[NZ], z[NZ], zsnap[NZ], phi0[NZ];
+    double badz0[5], badpar[5], badT[4];
+    int i, rc, k;
+    char what[96];
+    badz0[0] = nan; badz0[1] = -1.0; badz0[2] = inf; badz0[3] = 1e-7; badz0[4] = 1e7;
+    badpar[0] = nan; badpar[1] = inf; badpar[2] = -inf; badpar[3] = -2.0 * tol; badpar[4] = 1.0 + 2.0 * tol;
+    badT[0] = nan; badT[1] = -1.0; badT[2] = -inf; badT[3] = -DBL_MIN;
+    for (k = 0; k < NZ; k++) { z[k] = (k + 0.5) / NZ; phi0[k] = (k < NZ / 2) ? 0.8 : 0.1; }
+#define EX_FILL()                                                                    \
+    do {                                                                             \
+        memset(&s, 0xA5, sizeof s); memcpy(&ssnap, &s, sizeof s);                    \
+        for (k = 0; k < 64; k++) coef[k] = csnap[k] = -3.0 - k;                      \
+        for (k = 0; k < NZ; k++) phi[k] = psnap[k] = -5.0 - k;                       \
+        memcpy(zsnap, z, sizeof z);                                                  \
+    } while (0)
+#define EX_EXPECT(what_, want_any_, want_, call_)                                                          \
+    do {                                                                                                   \
+        EX_FILL();                                                                                         \
+        rc = call_;                                                                                        \
+        CHECK((want_any_) ? rc < 0 : rc == (want_), "%s: code %d (%s), want %d", what_, rc,                \
+              segremix_result_string(rc), want_);                                                         \
+        CHECK(memcmp(&s, &ssnap, sizeof s) == 0 && memcmp(coef, csnap, sizeof coef) == 0 &&                 \
+                  memcmp(phi, psnap, sizeof phi) == 0 && memcmp(z, zsnap, sizeof z) == 0,                  \
+              "%s: outputs untouched bit for bit", what_);                                                 \
+    } while (0)
+    /* init */
+    EX_EXPECT("exact_init s NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_init(NULL, SEGREMIX_EXACT_HOMOGENEOUS, 0.5, 0.1));
+    EX_EXPECT("exact_init kind 9", 0, SEGREMIX_ERR_PARAMS, segremix_exact_init(&s, 9, 0.5, 0.1));
+    EX_EXPECT("exact_init kind CELLS", 0, SEGREMIX_ERR_PARAMS, segremix_exact_init(&s, SEGREMIX_EXACT_CELLS, 0.5, 0.1));
+    EX_EXPECT("exact_init kind -1", 0, SEGREMIX_ERR_PARAMS, segremix_exact_init(&s, -1, 0.5, 0.1));
+    for (i = 0; i < 5; i++) {
+        sprintf(what, "exact_init z0 %g", badz0[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_PARAMS, segremix_exact_init(&s, SEGREMIX_EXACT_HOMOGENEOUS, 0.5, badz0[i]));
+        sprintf(what, "exact_init HOMOGENEOUS phim %.17g", badpar[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_PHI, segremix_exact_init(&s, SEGREMIX_EXACT_HOMOGENEOUS, badpar[i], 0.1));
+        sprintf(what, "exact_init REVERSE z_r %.17g", badpar[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_PARAMS, segremix_exact_init(&s, SEGREMIX_EXACT_REVERSE, badpar[i], 0.1));
+    }
+    /* init_cells */
+    EX_EXPECT("exact_init_cells s NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_init_cells(NULL, 0.1, NZ, phi0, 32, coef));
+    EX_EXPECT("exact_init_cells phi0 NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_init_cells(&s, 0.1, NZ, NULL, 32, coef));
+    EX_EXPECT("exact_init_cells coef NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_init_cells(&s, 0.1, NZ, phi0, 32, NULL));
+    EX_EXPECT("exact_init_cells nc 0", 0, SEGREMIX_ERR_SIZE, segremix_exact_init_cells(&s, 0.1, 0, phi0, 32, coef));
+    EX_EXPECT("exact_init_cells nterms 0", 0, SEGREMIX_ERR_SIZE, segremix_exact_init_cells(&s, 0.1, NZ, phi0, 0, coef));
+    EX_EXPECT("exact_init_cells nterms -1", 0, SEGREMIX_ERR_SIZE, segremix_exact_init_cells(&s, 0.1, NZ, phi0, -1, coef));
+    EX_EXPECT("exact_init_cells z0 0.01", 0, SEGREMIX_ERR_PARAMS, segremix_exact_init_cells(&s, 0.01, NZ, phi0, 32, coef));
+    for (i = 0; i < 5; i++) {
+        double bad[NZ];
+        memcpy(bad, phi0, sizeof bad);
+        bad[3] = badpar[i];
+        sprintf(what, "exact_init_cells z0 %g", badz0[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_PARAMS, segremix_exact_init_cells(&s, badz0[i], NZ, phi0, 32, coef));
+        sprintf(what, "exact_init_cells phi0[3] %.17g", badpar[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_PHI, segremix_exact_init_cells(&s, 0.1, NZ, bad, 32, coef));
+    }
+    /* nterms */
+    CHECK(segremix_exact_nterms(nan, 1.0) == -1 && segremix_exact_nterms(-1.0, 1.0) == -1 &&
+              segremix_exact_nterms(0.1, nan) == -1 && segremix_exact_nterms(0.1, -1.0) == -1,
+          "exact_nterms: -1 for NaN or negative z0, T (%d %d %d %d)", segremix_exact_nterms(nan, 1.0),
+          segremix_exact_nterms(-1.0, 1.0), segremix_exact_nterms(0.1, nan), segremix_exact_nterms(0.1, -1.0));
+    CHECK(segremix_exact_nterms(0.1, 1e-300) == -1, "exact_nterms: -1 when T is too small (%d)",
+          segremix_exact_nterms(0.1, 1e-300));
+    /* point / cells on a good solution */
+    rc = segremix_exact_init(&good, SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.1);
+    CHECK(rc == SEGREMIX_OK, "exact_init good: %d", rc);
+    EX_EXPECT("exact_point s NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_point(NULL, 0.5, NZ, z, phi));
+    EX_EXPECT("exact_point z NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_point(&good, 0.5, NZ, NULL, phi));
+    EX_EXPECT("exact_point phi NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_point(&good, 0.5, NZ, z, NULL));
+    EX_EXPECT("exact_point n 0", 0, SEGREMIX_ERR_SIZE, segremix_exact_point(&good, 0.5, 0, z, phi));
+    EX_EXPECT("exact_cells phi NULL", 0, SEGREMIX_ERR_NULL, segremix_exact_cells(&good, 0.5, NZ, NULL));
+    EX_EXPECT("exact_cells nz -1", 0, SEGREMIX_ERR_SIZE, segremix_exact_cells(&good, 0.5, -1, phi));
+    for (i = 0; i < 4; i++) {
+        sprintf(what, "exact_point T %g", badT[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_DT, segremix_exact_point(&good, badT[i], NZ, z, phi));
+        sprintf(what, "exact_cells T %g", badT[i]);
+        EX_EXPECT(what, 0, SEGREMIX_ERR_DT, segremix_exact_cells(&good, badT[i], NZ, phi));
+    }
+    {
+        double zb[4];
+        zb[0] = nan; zb[1] = -1e-300; zb[2] = 1.0000000000000002; zb[3] = inf;
+        for (i = 0; i < 4; i++) {
+            double zz[NZ];
+            memcpy(zz, z, sizeof zz);
+            zz[NZ - 1] = zb[i];
+            sprintf(what, "exact_point z[last] %.17g", zb[i]);
+            EX_EXPECT(what, 0, SEGREMIX_ERR_DEPTH, segremix_exact_point(&good, 0.5, NZ, zz, phi));
+        }
+    }
+    /* a struct that was never initialised (filled with a byte pattern) */
+    memset(&ssnap, 0xA5, sizeof ssnap);
+    for (k = 0; k < NZ; k++) phi[k] = psnap[k] = -5.0;
+    rc = segremix_exact_point(&ssnap, 0.5, NZ, z, phi);
+    CHECK(rc == SEGREMIX_ERR_PARAMS && memcmp(phi, psnap, sizeof phi) == 0,
+          "exact_point on an uninitialised struct: SEGREMIX_ERR_PARAMS, phi untouched (rc %d)", rc);
+    /* (a zeroed struct is a valid solution: HOMOGENEOUS, phim = 0, z0 = 0) */
+    /* chute */
+    EX_EXPECT("exact_chute phi NULL", 0, SEGREMIX_ERR_NULL,
+              segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 1.0, 0.1, 1.0, 0.5, 1.0, NZ, z, NULL));
+    EX_EXPECT("exact_chute S 0", 1, 0,
+              segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 0.0, 0.1, 1.0, 0.5, 1.0, NZ, z, phi));
+    for (i = 0; i < 4; i++) {
+        sprintf(what, "exact_chute S %g", badT[i]);
+        EX_EXPECT(what, 1, 0, segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, badT[i], 0.1, 1.0, 0.5, 1.0, NZ, z, phi));
+        sprintf(what, "exact_chute D %g", badT[i]);
+        EX_EXPECT(what, 1, 0, segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 1.0, badT[i], 1.0, 0.5, 1.0, NZ, z, phi));
+        sprintf(what, "exact_chute u0 %g", badT[i]);
+        EX_EXPECT(what, 1, 0, segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 1.0, 0.1, badT[i], 0.5, 1.0, NZ, z, phi));
+        sprintf(what, "exact_chute x %g", badT[i]);
+        EX_EXPECT(what, 1, 0, segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 1.0, 0.1, 1.0, badT[i], 1.0, NZ, z, phi));
+        sprintf(what, "exact_chute t %g", badT[i]);
+        EX_EXPECT(what, 1, 0, segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.0, 0.0, 1.0, 0.1, 1.0, 0.5, badT[i], NZ, z, phi));
+    }
+    /* x = 0.5, u0 = 1, t = 0.5 + pi/20: the column entered at t_s = pi/20, phim(t_s) = 1.05 */
+    EX_EXPECT("exact_chute inflow mean 1.05 at the column's entry time", 1, 0,
+              segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.95, 0.1, 10.0, 1.0, 0.1, 1.0, 0.5,
+                                   0.5 + 3.14159265358979323846 / 20.0, NZ, z, phi));
+    EX_EXPECT("exact_chute amp NaN", 1, 0,
+              segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, nan, 10.0, 1.0, 0.1, 1.0, 0.5, 1.0, NZ, z, phi));
+    EX_EXPECT("exact_chute freq Inf", 1, 0,
+              segremix_exact_chute(SEGREMIX_EXACT_HOMOGENEOUS, 0.4, 0.1, inf, 1.0, 0.1, 1.0, 0.5, 1.0, NZ, z, phi));
+#undef EX_FILL
+#undef EX_EXPECT
+}
+#endif
+
 int main(int argc, char **argv)
 {
     test_init(argc, argv);
@@ -557,6 +689,9 @@ int main(int argc, char **argv)
     misc();
 #ifndef SEGREMIX_NO_HOST
     bad_host();
+#endif
+#ifndef SEGREMIX_NO_EXACT
+    bad_exact();
 #endif
     return test_summary(argv[0]);
 }

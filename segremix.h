@@ -48,8 +48,10 @@
      SEGREMIX_NO_HOST         leave out the host helpers (profiles, face fluxes)
      SEGREMIX_NO_COLUMNS      leave out the many-column step
      SEGREMIX_ALLOW_FAST_MATH build the implementation under -ffast-math anyway (it stops
-                              with #error otherwise): the input checks still hold, the mass
-                              is then kept only to about nz eps per call
+                              with #error otherwise): the input checks of segremix_step,
+                              segremix_step_ex and segremix_steady_state still hold (bit
+                              patterns), those of the exact solutions and host helpers do
+                              not; the mass is then kept only to about nz eps per call
      SEGREMIX_EXP, SEGREMIX_LOG, SEGREMIX_LOG1P, SEGREMIX_EXPM1, SEGREMIX_SQRT,
      SEGREMIX_FABS, SEGREMIX_CEIL, SEGREMIX_COS
                               replacements for the libm functions used

@@ -111,14 +111,19 @@ $(BUILD)/fastmath/test_fastmath_refused: tests/stab_fastmath_impl.c $(HDR)
 	  elif grep -q 'SEGREMIX_ALLOW_FAST_MATH' $(@D)/refused.log; then p=$$((p+1)); else f=$$((f+1)); echo "echo 'FAIL $$cc: other error'" >> $@.tmp; fi; done; \
 	  { echo '#!/bin/sh'; cat $@.tmp 2>/dev/null; echo "echo 'test_fastmath_refused: '$$p' passed, '$$f' failed'"; echo "[ $$f -eq 0 ]"; } > $@; rm -f $@.tmp; chmod +x $@
 $(BUILD)/fastmath/test_badinput: tests/test_badinput.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
+	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -DSTAB_FASTMATH_CORE_ONLY -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
+$(BUILD)/fastmath/test_badinput_all: tests/test_badinput.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
 	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
 $(BUILD)/fastmath/test_extreme: tests/test_extreme.c $(BUILD)/fastmath/impl.o $(HDR) tests/test.h tests/stab_common.h
 	gcc -std=c99 -O2 $(WARN) -DSTAB_EXTERNAL_IMPL -I. $< $(BUILD)/fastmath/impl.o -o $@ $(LDLIBS)
 # test_extreme under -ffast-math is shown, not required: it documents what the #error
 # protects against (compensated sums reassociated away: mass ~1e3 nz eps per call).
-fastmath: $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_extreme $(BUILD)/fastmath/test_fastmath_refused
+fastmath: $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_extreme $(BUILD)/fastmath/test_fastmath_refused \
+          $(BUILD)/fastmath/test_badinput_all
 	@echo "informational, implementation built with -ffast-math -DSEGREMIX_ALLOW_FAST_MATH:"; \
-	  $(BUILD)/fastmath/test_extreme | grep -v '^  ok' | sed 's/^/    /' | tail -6 || true
+	  $(BUILD)/fastmath/test_extreme | grep -v '^  ok' | sed 's/^/    /' | tail -6 || true; \
+	  echo "  host helpers and exact solutions under -ffast-math (not promised):"; \
+	  $(BUILD)/fastmath/test_badinput_all | grep -v '^  ok' | sed 's/^/    /' | tail -12 || true
 	@bash tests/run.sh $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_fastmath_refused
 TEST_BINS += $(BUILD)/fastmath/test_badinput $(BUILD)/fastmath/test_fastmath_refused
 

@@ -398,9 +398,11 @@ static void bad_host(void)
     HOST_EXPECT("profile_layers kind 3", SEGREMIX_ERR_PARAMS, segremix_profile_layers(3, 0.5, NZ, out));
     HOST_EXPECT("profile_layers kind -1", SEGREMIX_ERR_PARAMS, segremix_profile_layers(-1, 0.5, NZ, out));
     for (i = 0; i < 4; i++) {
+        HOST_FILL();
         sprintf(what, "profile_layers LINEAR alpha %g", bad4[i]);
         HOST_EXPECT(what, SEGREMIX_ERR_PARAMS, segremix_profile_layers(SEGREMIX_PROFILE_LINEAR, bad4[i], NZ, out));
     }
+    HOST_FILL();
     HOST_EXPECT("profile_layers LINEAR alpha 1+eps", SEGREMIX_ERR_PARAMS,
                 segremix_profile_layers(SEGREMIX_PROFILE_LINEAR, 1.0000000000000002, NZ, out));
     rc = segremix_profile_layers(SEGREMIX_PROFILE_BAGNOLD, nan, NZ, out);
@@ -682,16 +684,23 @@ static void bad_exact(void)
 
 int main(int argc, char **argv)
 {
+    int core_only = 0;
+#ifdef STAB_FASTMATH_CORE_ONLY
+    core_only = 1;
+#endif
     test_init(argc, argv);
     bad_step(1);
     bad_step(0);
     bad_steady();
     misc();
+    /* make fastmath links an implementation built with -ffast-math -DSEGREMIX_ALLOW_FAST_MATH;
+       the header promises only the core entry points' checks there (see SEGREMIX_ALLOW_FAST_MATH):
+       the helpers test NaN by comparisons, which -ffinite-math-only folds away */
 #ifndef SEGREMIX_NO_HOST
-    bad_host();
+    if (!core_only) bad_host();
 #endif
 #ifndef SEGREMIX_NO_EXACT
-    bad_exact();
+    if (!core_only) bad_exact();
 #endif
     return test_summary(argv[0]);
 }

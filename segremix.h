@@ -1060,6 +1060,25 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
     for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
 }
 
+/* The shape of a column: the number of interior extrema (sign changes of the differences
+   larger than 4 eps) and, in *first, the direction (+1 up, -1 down, 0 flat) of its first
+   monotone piece. */
+static int segremix__shape(int nz, const double *u, int *first)
+{
+    int k, n = 0, last = 0;
+    *first = 0;
+    for (k = 1; k < nz; k++) {
+        double d = u[k] - u[k - 1];
+        int sg = d > 4.0 * DBL_EPSILON ? 1 : (d < -4.0 * DBL_EPSILON ? -1 : 0);
+        if (sg != 0) {
+            if (last == 0) *first = sg;
+            else if (sg != last) n++;
+            last = sg;
+        }
+    }
+    return n;
+}
+
 /* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
    explicit MUSCL-Godunov segregation, implicit L-stable diffusion, second order, unsplit,
    and a steady state of the full discrete operator is a fixed point (no splitting error
@@ -1069,12 +1088,13 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
    E the explicit segregation increment (c = S tau/dz), B the diffusion. Both implicit
    stages use the same pivots (inv, for gamma r). Every stage is in flux form, so mass is
    conserved; pure phases stay pure. Where u' leaves [0,1] (delta < 0 makes the
-   explicit combination non-convex at sharp fronts), the sub-step is redone at first order
-   (Godunov + backward Euler, pivots inv_be built on first use). */
-static void segremix__ars222(int nz, double c, double r, double *u, const double *inv,
-                             double *inv_be, int *have_be, double *ws)
+   explicit combination non-convex at sharp fronts) or gains an interior extremum, the
+   sub-step is redone at first order (Godunov + backward Euler, pivots inv_be built on
+   first use), whose result is bounded and monotone. */
+static void segremix__ars222(int nz, double c, double r, double gam, double *u,
+                             const double *inv, double *inv_be, int *have_be, double *ws)
 {
-    const double gam = 1.0 - 0.70710678118654752, del = 1.0 - 1.0 / (2.0 * gam);
+    const double del = 1.0 - 1.0 / (2.0 * gam);
     double *q = ws, *save = ws + (nz + 1), *a0 = ws + 2 * (nz + 1), *u2 = ws + 3 * (nz + 1);
     double *a2 = ws + 4 * (nz + 1), *b2 = ws + 5 * (nz + 1);
     int k, ok = 1;
@@ -1095,6 +1115,14 @@ static void segremix__ars222(int nz, double c, double r, double *u, const double
     segremix__be_solve(nz, inv, u, q);
     for (k = 0; k < nz; k++)
         if (!(u[k] >= -1e-14 && u[k] <= 1.0 + 1e-14)) ok = 0;
+    /* Its diffusion stages amplify the modes with D tau lambda > 2.4 by a negative factor
+       (R(z) = (1 + (1 - 2 gamma) z)/(1 - gamma z)^2): wiggles, or a whole profile that
+       inverts, which the solution never does. A sub-step that adds an interior extremum,
+       or turns the column's first monotone piece round, is redone at first order too. */
+    if (ok) {
+        int f0, f1, n0 = segremix__shape(nz, save, &f0), n1 = segremix__shape(nz, u, &f1);
+        if (n1 > n0 || (n1 == n0 && f0 != 0 && f1 == -f0)) ok = 0;
+    }
     if (!ok) {
         if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
         memcpy(u, save, (size_t)nz * sizeof(double));
@@ -1115,7 +1143,7 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *phi, 
         return;
     }
     segremix__be_pivots(nz, gam * r, inv);
-    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, phi, inv, inv_be, &have_be, rest);
+    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, gam, phi, inv, inv_be, &have_be, rest);
 }
 #endif /* SEGREMIX_NO_ORDER2 */
 

@@ -51,8 +51,10 @@
                               step_columns without GCC/Clang vector extensions (plain loops,
                               same results, slower); they are used only when available
      SEGREMIX_ALLOW_FAST_MATH build the implementation under -ffast-math anyway (it stops
-                              with #error otherwise): the input checks still hold, the mass
-                              is then kept only to about nz eps per call
+                              with #error otherwise): the input checks of segremix_step,
+                              segremix_step_ex and segremix_steady_state still hold (bit
+                              patterns), those of the exact solutions and host helpers do
+                              not; the mass is then kept only to about nz eps per call
      SEGREMIX_EXP, SEGREMIX_LOG, SEGREMIX_LOG1P, SEGREMIX_EXPM1, SEGREMIX_SQRT,
      SEGREMIX_FABS, SEGREMIX_CEIL, SEGREMIX_COS
                               replacements for the libm functions used
@@ -83,8 +85,10 @@
      Every call conserves sum(phi) (or sum(thickness*phi) with w) to round-off, keeps
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
-     Order 2 (params.order = 2) is described at segremix_params; order 1 stays the
-     default because it is the cheapest per call (docs/validation.md compares them).
+     Order 2 (params.order = 2, described at segremix_params) keeps every guarantee and
+     is the more accurate per unit of run time (docs/validation.md: 1.2e-5 against 7e-4
+     in 1 ms per column for the homogeneous case, D_r = 0.1, t = 1); order 1 stays the
+     default because it is the cheapest call and falls back on nothing.
 
    THREADS
      Every function is reentrant: columns may be stepped from many threads at once, each
@@ -190,7 +194,8 @@ SEGREMIX_DEF size_t segremix_work_size(int nz);
 /* segremix_step: advance one column by one host time step dt.
      p     [in]      parameters (S, D, scheme options)
      nz    [in]      number of layers, >= 1
-     h     [in]      column depth, >= 0 (h == 0: nothing to do, returns SEGREMIX_OK)
+     h     [in]      column depth, >= 0 (h == 0: nothing to do, returns SEGREMIX_OK; so
+                     also when h/nz < DBL_MIN, a layer too thin to represent)
      dt    [in]      time step, >= 0 (dt == 0: nothing to do, returns SEGREMIX_OK)
      phi   [in,out]  nz layer averages of the small-particle fraction; phi[0] is the basal
                      layer, phi[nz-1] the surface layer. Values within SEGREMIX_PHI_TOL
@@ -427,7 +432,7 @@ SEGREMIX_DEF int segremix_profile_layers(int kind, double alpha, int nz, double 
               (length/time: flux per unit width over length), layer 0 = base
    [out] w    nz+1 face values (length/time), w[0] = w[nz] = 0 exactly.
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
-   SEGREMIX_ERR_W (a non-finite div). Plug flow with a flat surface gives
+   SEGREMIX_ERR_W (a non-finite div), SEGREMIX_ERR_ALIAS (div and w overlap). Plug flow with a flat surface gives
    w = 0 (pass NULL to segremix_step instead). */
 SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
 
@@ -439,8 +444,9 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w);
    [in, optional] w nz+1 face fluxes, or NULL (then t[k] = h/nz)
    [out] t          nz thicknesses (units of h)
    Returns SEGREMIX_OK, SEGREMIX_ERR_NULL, SEGREMIX_ERR_SIZE,
-   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, or SEGREMIX_ERR_W (non-finite w or
-   some t[k] <= 0 while h > 0: the host's step is too long for its shear). */
+   SEGREMIX_ERR_DEPTH, SEGREMIX_ERR_DT, SEGREMIX_ERR_W (non-finite w or
+   some t[k] <= 0 while h > 0: the host's step is too long for its shear), or
+   SEGREMIX_ERR_ALIAS (w and t overlap). */
 SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t);
 
 /* segremix_column_flux: depth average of f*phi, (1/nz) sum_k f[k] phi[k].
@@ -1115,9 +1121,11 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     st->coarsen = 1;
     if (segremix__outside(nz, phi, 1)) segremix__clip(nz, phi); /* usually nothing to bound */
     if (h == 0.0 || dt == 0.0 || nz == 1) return;
-    if (!(dz > 0.0)) {
-        /* h/nz underflows (h below nz times the smallest double): the layers have no
-           thickness to tell apart, so the column is mixed to its mean */
+    if (!(dz >= DBL_MIN)) {
+        /* h/nz underflows (h below nz times the smallest double), or is subnormal, with
+           too few bits for the remap and the Courant numbers (the fuzzer found 2e-4 of
+           the mass lost at h = 5e-320 with w): the layers have no thickness to tell
+           apart, so the column is mixed to its mean */
         double mean = segremix__min(1.0, segremix__max(0.0, segremix__sum(nz, phi) / (double)nz));
         for (k = 0; k < nz; k++) phi[k] = mean;
         return;
@@ -1130,13 +1138,16 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     }
     if (p->S == 0.0 && p->D == 0.0) { segremix__bound(nz, phi); return; }
     need = p->S > 0.0 ? SEGREMIX_CEIL(p->S * dt / (cour * dz)) : 1.0;
-    if (need < 1.0) need = 1.0;
+    /* !(need >= 1) also catches 0/0: S dt and cour dz both underflowing (subnormal S, dt,
+       courant; found by the fuzzer) means c = S dt/dz < 1e-15, so one sub-step is right */
+    if (!(need >= 1.0)) need = 1.0;
     m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
     if (m > 0.5 * (double)nz) {
         /* even two layers would need more than max_substeps at this Courant number: let
            it rise to the scheme's stability limit before giving up to the steady state */
         cour = p->order == 2 ? 0.5 : 1.0;
         need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
+        if (!(need >= 1.0)) need = 1.0;
         m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
     }
     if ((p->S > 0.0 && p->S * dt / h >= p->relax_after) || m > 0.5 * (double)nz) {
@@ -1155,7 +1166,15 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
         int nc = nz / (int)m;
         double dzc = h / (double)nc, tau;
         need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
-        if (need < 1.0) need = 1.0;
+        if (!(need >= 1.0)) need = 1.0;
+        /* ceil of a quotient that is an integer in exact arithmetic can round up past the
+           cap (nz = 45, m = 5: ceil(9/0.9) = 11 > 10; found by the fuzzer): one layer fewer */
+        while (need > (double)p->max_substeps && nc > 1) {
+            nc--;
+            dzc = h / (double)nc;
+            need = SEGREMIX_CEIL(p->S * dt / (cour * dzc));
+            if (!(need >= 1.0)) need = 1.0;
+        }
         nsub = (int)need;
         tau = dt / need;
         segremix__faces(nz, h, fa);
@@ -1232,17 +1251,23 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
     for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
 }
 
-/* out = flux-form explicit diffusion increment r (x_{k+1} - 2 x_k + x_{k-1}), Neumann ends. */
-static void segremix__diff_incr(int nz, double r, const double *x, double *out)
+/* The shape of a column: the number of interior extrema (sign changes of the differences
+   larger than 4 eps) and, in *first, the direction (+1 up, -1 down, 0 flat) of its first
+   monotone piece. */
+static int segremix__shape(int nz, const double *u, int *first)
 {
-    int k;
-    double qb = 0.0;
-    for (k = 0; k < nz - 1; k++) {
-        double qt = r * (x[k + 1] - x[k]);
-        out[k] = qt - qb;
-        qb = qt;
+    int k, n = 0, last = 0;
+    *first = 0;
+    for (k = 1; k < nz; k++) {
+        double d = u[k] - u[k - 1];
+        int sg = d > 4.0 * DBL_EPSILON ? 1 : (d < -4.0 * DBL_EPSILON ? -1 : 0);
+        if (sg != 0) {
+            if (last == 0) *first = sg;
+            else if (sg != last) n++;
+            last = sg;
+        }
     }
-    out[nz - 1] = -qb;
+    return n;
 }
 
 /* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
@@ -1254,12 +1279,13 @@ static void segremix__diff_incr(int nz, double r, const double *x, double *out)
    E the explicit segregation increment (c = S tau/dz), B the diffusion. Both implicit
    stages use the same pivots (inv, for gamma r). Every stage is in flux form, so mass is
    conserved; pure phases stay pure. Where u' leaves [0,1] (delta < 0 makes the
-   explicit combination non-convex at sharp fronts), the sub-step is redone at first order
-   (Godunov + backward Euler, pivots inv_be built on first use). */
-static void segremix__ars222(int nz, double c, double r, double *u, const double *inv,
-                             double *inv_be, int *have_be, double *ws)
+   explicit combination non-convex at sharp fronts) or gains an interior extremum, the
+   sub-step is redone at first order (Godunov + backward Euler, pivots inv_be built on
+   first use), whose result is bounded and monotone. */
+static void segremix__ars222(int nz, double c, double r, double gam, double *u,
+                             const double *inv, double *inv_be, int *have_be, double *ws)
 {
-    const double gam = 1.0 - 0.70710678118654752, del = 1.0 - 1.0 / (2.0 * gam);
+    const double del = 1.0 - 1.0 / (2.0 * gam);
     double *q = ws, *save = ws + (nz + 1), *a0 = ws + 2 * (nz + 1), *u2 = ws + 3 * (nz + 1);
     double *a2 = ws + 4 * (nz + 1), *b2 = ws + 5 * (nz + 1);
     int k, ok = 1;
@@ -1268,14 +1294,26 @@ static void segremix__ars222(int nz, double c, double r, double *u, const double
     for (k = 0; k < nz; k++) a0[k] -= save[k];
     for (k = 0; k < nz; k++) u2[k] = save[k] + gam * a0[k];
     segremix__be_solve(nz, inv, u2, q);
+    /* tau B(U2) from the stage's own fluxes: U2 = Y + gamma tau B(U2), and the solve gave
+       U2 - Y = q_{k+1} - q_k. Forming it as r (U2_{k+1} - U2_k) instead multiplies the
+       round-off of a nearly uniform U2 by r (mass lost ~ r eps^2: 2.5e4 nz eps at
+       D tau/dz^2 = 1e21). */
+    for (k = 0; k < nz; k++) b2[k] = (q[k + 1] - q[k]) / gam;
     segremix__muscl(nz, c, u2, a2);
     for (k = 0; k < nz; k++) a2[k] -= u2[k];
-    segremix__diff_incr(nz, r, u2, b2);
     for (k = 0; k < nz; k++)
         u[k] = save[k] + del * a0[k] + (1.0 - del) * a2[k] + (1.0 - gam) * b2[k];
     segremix__be_solve(nz, inv, u, q);
     for (k = 0; k < nz; k++)
         if (!(u[k] >= -1e-14 && u[k] <= 1.0 + 1e-14)) ok = 0;
+    /* Its diffusion stages amplify the modes with D tau lambda > 2.4 by a negative factor
+       (R(z) = (1 + (1 - 2 gamma) z)/(1 - gamma z)^2): wiggles, or a whole profile that
+       inverts, which the solution never does. A sub-step that adds an interior extremum,
+       or turns the column's first monotone piece round, is redone at first order too. */
+    if (ok) {
+        int f0, f1, n0 = segremix__shape(nz, save, &f0), n1 = segremix__shape(nz, u, &f1);
+        if (n1 > n0 || (n1 == n0 && f0 != 0 && f1 == -f0)) ok = 0;
+    }
     if (!ok) {
         if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
         memcpy(u, save, (size_t)nz * sizeof(double));
@@ -1296,7 +1334,7 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *phi, 
         return;
     }
     segremix__be_pivots(nz, gam * r, inv);
-    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, phi, inv, inv_be, &have_be, rest);
+    for (n = 0; n < nsub; n++) segremix__ars222(nz, c, r, gam, phi, inv, inv_be, &have_be, rest);
 }
 #endif /* SEGREMIX_NO_ORDER2 */
 
@@ -1936,6 +1974,9 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
     double mean = 0.0;
     if (!div || !w) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
+    /* w[k+1] is written before div[k+1] is read: overlapping arrays give a wrong w */
+    if (segremix__overlap(div, (size_t)nz * sizeof(double), w, ((size_t)nz + 1) * sizeof(double)))
+        return SEGREMIX_ERR_ALIAS;
     for (k = 0; k < nz; k++) {
         if (!segremix__finite(div[k])) return SEGREMIX_ERR_W;
         mean += div[k];
@@ -1953,6 +1994,8 @@ SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const dou
     int k;
     if (!t) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
+    if (segremix__overlap(w, ((size_t)nz + 1) * sizeof(double), t, (size_t)nz * sizeof(double)))
+        return SEGREMIX_ERR_ALIAS;
     if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
     if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
     if (w) {
@@ -2003,7 +2046,8 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
     if (h == 0.0 || nz == 1) return SEGREMIX_OK;
     if (m < 0.0) m = 0.0; /* within SEGREMIX_PHI_TOL of the range */
     if (m > 1.0) m = 1.0;
-    z0 = p->S > 0.0 ? p->D / (p->S * h) : 1e300; /* no segregation: uniform */
+    /* no segregation: uniform; D = 0: sharp (S h may underflow, and 0/0 is NaN) */
+    z0 = p->S > 0.0 ? (p->D > 0.0 ? p->D / (p->S * h) : 0.0) : 1e300;
     return segremix_steady_state(nz, z0, m, phi);
 }
 #endif /* SEGREMIX_NO_HOST */

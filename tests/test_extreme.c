@@ -606,6 +606,54 @@ static void row_extreme_finite(void)
                 }
             }
     {
+        /* found by the fuzzer: h = 5e-320 with w; the subnormal layer edges lost 2e-4 of the
+         * mass in the remap. Layers thinner than DBL_MIN are now mixed to the mean, as
+         * when h/nz underflows to 0. */
+        double wv[51], h = 5.0612084759977296e-320, dt = 2.3713737056616554e-12;
+        segremix_params p = segremix_params_default(115.47819846894582, 115.47819846894582);
+        int rc;
+        void *work = malloc(segremix_work_size(49));
+        for (i = 0; i <= 49; i++) wv[i] = (h / 49.0 / dt) * 0.4 * sin(1.0 + i);
+        stab_profile(STAB_RANDOM, phi, 49, 3u);
+        memcpy(out, phi, 49 * sizeof(double));
+        rc = segremix_step(&p, 49, h, dt, out, wv, work);
+        for (i = 1; i < 49; i++)
+            if (out[i] != out[0]) break;
+        CHECK(rc == SEGREMIX_OK && i == 49 && fabs(out[0] - (double)(stab_sum(phi, 49) / 49)) <= 4.0 * STAB_EPS,
+              "h = 5e-320 (h/nz < DBL_MIN) with w: OK and mixed to the mean (rc %d, %.17g vs %.17g)", rc, out[0],
+              (double)(stab_sum(phi, 49) / 49));
+        free(work);
+    }
+    {
+        /* found by the fuzzer: coarse grid nz = 45 -> 9 layers needed ceil(9/0.9) = 11 sub-steps
+         * (the quotient rounds to 10.000000000000002) with max_substeps = 10 */
+        segremix_params p = segremix_params_default(1.0, 0.0930572040929699);
+        segremix_stats st;
+        p.max_substeps = 10;
+        stab_profile(STAB_RANDOM, phi, 45, 3u);
+        st = call_checked("nz=45 coarse-grid cap", &p, 45, 0.00080584218776148179, 0.00080584218776148179, phi, NULL, out);
+        CHECK(st.substeps <= 10, "coarse grid: %d sub-steps within max_substeps = 10 (regime %d, coarsen %d)", st.substeps,
+              st.regime, st.coarsen);
+    }
+    {
+        /* found by the fuzzer: subnormal S, dt and courant make S dt and courant dz both
+         * underflow, the sub-step count 0/0 = NaN, and its conversion to int undefined */
+        segremix_params p = segremix_params_default(3.2593855349226583e-311, 3.5025699826949212e-310);
+        int order;
+        p.courant = 2.0771962422851861e-317;
+        p.max_substeps = 28;
+        for (order = 1; order <= 2; order++) {
+            char row[64];
+#ifdef SEGREMIX_NO_ORDER2
+            if (order == 2) break;
+#endif
+            p.order = order;
+            sprintf(row, "subnormal S, dt, courant (order %d)", order);
+            stab_profile(STAB_RANDOM, phi, nz, 3u);
+            call_checked(row, &p, nz, 1.9936661814829574e-305, 4.4990130391849221e-312, phi, NULL, out);
+        }
+    }
+    {
         /* a tiny Courant number: the sub-step count overflows any int. Even two layers
            would need more than max_substeps, so the call lets the Courant number rise to
            its stability limit (1 sub-step at S dt nz/h = 0.5) instead of jumping to the
@@ -618,6 +666,42 @@ static void row_extreme_finite(void)
         CHECK(st.regime == 0 && st.substeps >= 1 && st.substeps <= p.max_substeps,
               "courant=1e-300: capped at the stability limit, not the steady state (regime %d, %d sub-steps)",
               st.regime, st.substeps);
+    }
+    free(phi);
+    free(out);
+}
+
+/* ---- row: thin fronts give diffusion numbers far beyond 1e12 (h = 1e-9 m, D = 1e-6 m^2/s,
+ * dt = 0.01 s, nz = 50: 2.5e13; the depth row reaches 1e19). Both orders, Dnum up to 1e24:
+ * bounded, conservative, monotone data stay monotone, symmetric. Found with order 2: the
+ * ARS(2,2,2) stage formed tau B(U2) explicitly as r (u_{k+1} - u_k), which multiplies the
+ * round-off of a nearly uniform U2 by r. ---- */
+static void row_thin_front_orders(void)
+{
+    int nz = 50, i, j, pr, order;
+    double *phi = stab_alloc(50), *out = stab_alloc(50);
+    for (order = 1; order <= 2; order++) {
+#ifdef SEGREMIX_NO_ORDER2
+        if (order == 2) break;
+#endif
+        for (i = -3; i <= 24; i += 3)
+            for (j = -3; j <= 6; j += 3)
+                for (pr = 0; pr < STAB_NPROFILES; pr++) {
+                    segremix_params p = segremix_params_default(pow(10.0, (double)j) / nz, pow(10.0, (double)i) / (nz * nz));
+                    char row[96];
+                    p.order = order;
+                    sprintf(row, "order %d Dnum=1e%d C=1e%d %s", order, i, j, stab_profile_name(pr));
+                    stab_profile(pr, phi, nz, 41u + (unsigned)pr);
+                    call_checked(row, &p, nz, 1.0, 1.0, phi, NULL, out);
+                    /* Round-off allowance for the rise: at r = D tau/dz^2 >> 1 the solve forms
+                     * x_k = b_k + q_{k+1} - q_k with face fluxes |q| up to the mass that must move,
+                     * at most nz/4 for data in [0,1]; each x_k then rounds by about (1 + nz/4) eps.
+                     * (The other rows, r <= 1e12, meet 4 eps; here order 1 shows 8 eps at r >= 1e18.) */
+                    if (stab_max_rise(phi, nz) == 0.0)
+                        CHECK(stab_max_rise(out, nz) <= 4.0 * (1.0 + nz / 4.0) * STAB_EPS,
+                              "%s: non-increasing stays non-increasing (rise %.3g <= %.3g)", row, stab_max_rise(out, nz),
+                              4.0 * (1.0 + nz / 4.0) * STAB_EPS);
+                }
     }
     free(phi);
     free(out);
@@ -637,6 +721,7 @@ int main(int argc, char **argv)
     row_small_and_large_nz();
     row_host_w();
     row_extreme_finite();
+    row_thin_front_orders();
     printf("  worst mass change %.2f nz eps, worst symmetry %.2f eps, worst rise %.3g\n", worst_mass, worst_sym,
            worst_rise);
     return test_summary(argv[0]);

@@ -2518,8 +2518,8 @@ static void segremix__be_pivots_lanes(int nz, const double *SEGREMIX__RESTRICT r
         }
     }
     for (l = 0; l < SEGREMIX__W; l++) {
-        double lo = m > 1 ? inv[(size_t)(m - 1) * SEGREMIX__W + l] : 0.0;
-        double hi = P >= 1 ? inv[(size_t)P * SEGREMIX__W + l] : 0.0;
+        double lo = m > 1 ? inv[(size_t)(m - 1) * SEGREMIX__W + (size_t)l] : 0.0;
+        double hi = P >= 1 ? inv[(size_t)P * SEGREMIX__W + (size_t)l] : 0.0;
         inv[l] = 1.0 / ((d[l] - lo) - hi);
     }
 }
@@ -2789,7 +2789,7 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             {
                 for (i = 0; i < SEGREMIX__W; i++) {
                     const double *src = phi + (ptrdiff_t)(j0 + lane[i < nb ? i : 0]) * cs;
-                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = src[(ptrdiff_t)k * ls];
+                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + (size_t)i] = src[(ptrdiff_t)k * ls];
                 }
                 segremix__clip(nz * SEGREMIX__W, X);
             }
@@ -2797,12 +2797,12 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 for (i = 0; i < nb; i++) {
                     int j = j0 + lane[i];
                     double dz = h[j] / (double)nz, *fa = ws, *vals = ws + (nz + 1);
-                    for (k = 0; k < nz; k++) col[k] = X[(size_t)k * SEGREMIX__W + i];
+                    for (k = 0; k < nz; k++) col[k] = X[(size_t)k * SEGREMIX__W + (size_t)i];
                     for (k = 0; k < nz; k++) /* the intermediate faces, as segremix__advance */
                         fa[k] = (double)k * dz + (k ? dt * w[(ptrdiff_t)k * wls + (ptrdiff_t)j * wcs] : 0.0);
                     fa[nz] = (double)nz * dz;
                     segremix__remap(nz, fa, col, nz, dz, vals);
-                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + i] = vals[k];
+                    for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + (size_t)i] = vals[k];
                 }
             if (p->D > 0.0 && !(have_piv && memcmp(RP, r8, sizeof r8) == 0)) {
                 segremix__be_pivots_lanes(nz, r8, INV);

@@ -207,6 +207,30 @@ int main(int argc, char **argv)
         }
     }
 
+    /* order 2: where does the overshoot start? one sub-step at diffusion number r, printed */
+#ifndef SEGREMIX_NO_ORDER2
+    if (!table_only) {
+        static const double rs[] = {0.6, 1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 100.0, 1e3, 1e6};
+        void *work = malloc(segremix_work_size(50));
+        printf("  order 2, one sub-step, rise of non-increasing data by r = D tau/dz^2:");
+        nz = 50;
+        for (i = 0; i < 10; i++) {
+            double worst = 0.0;
+            for (pr = 0; pr < STAB_NPROFILES; pr++) {
+                segremix_params p = segremix_params_default(1e-3 / nz, rs[i] / (nz * nz));
+                p.order = 2;
+                stab_profile(pr, phi, nz, 3u);
+                if (stab_max_rise(phi, nz) != 0.0) continue;
+                segremix_step(&p, nz, 1.0, 1.0, phi, NULL, work);
+                if (stab_max_rise(phi, nz) > worst) worst = stab_max_rise(phi, nz);
+            }
+            printf(" r=%g: %.2g", rs[i], worst);
+        }
+        printf("\n");
+        free(work);
+    }
+#endif
+
     /* 5. the capped regime: accuracy against the same call fully resolved */
     {
         double worst_relaxed = 0.0, worst_eq = 0.0, worst_disc = 0.0, worst_l1 = 0.0;

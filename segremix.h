@@ -86,7 +86,7 @@
      0 <= phi <= 1 without clipping mass away, keeps a pure phase (phi == 0 or 1) pure bit
      for bit, and commutes with the symmetry phi -> 1 - phi, z -> h - z, w -> -w.
      Order 2 (params.order = 2, described at segremix_params) keeps every guarantee and
-     is the more accurate per unit of run time (docs/validation.md: 1.2e-5 against 7e-4
+     is the more accurate per unit of run time (docs/validation.md: 1.2e-5 against 6-7e-4
      in 1 ms per column for the homogeneous case, D_r = 0.1, t = 1); order 1 stays the
      default because it is the cheapest call and falls back on nothing.
 

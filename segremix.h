@@ -733,6 +733,33 @@ static void segremix__logistic_layers(int nz, double u0, double d, double *phi)
     }
 }
 
+/* The steady state is non-increasing in z, but where neighbouring layers differ by less
+   than their round-off (huge z0, or deep in a pure region) the closed form can leave a
+   rise of a few ulps. Pool adjacent violators: a layer above its lower neighbour is
+   averaged with the run of equal values below it (and further runs while needed), which
+   keeps the sum to round-off. The violations are ulp-sized, so the runs are short. */
+static void segremix__nonincreasing(int n, double *x)
+{
+    int k, j;
+    for (k = 1; k < n; k++) {
+        if (x[k] > x[k - 1]) {
+            int lo = k - 1;
+            double s = 0.0, m;
+            while (lo > 0 && x[lo - 1] == x[lo]) lo--;
+            for (j = lo; j <= k; j++) s += x[j];
+            m = s / (double)(k - lo + 1);
+            while (lo > 0 && x[lo - 1] < m) {
+                int lo2 = lo - 1;
+                while (lo2 > 0 && x[lo2 - 1] == x[lo2]) lo2--;
+                for (j = lo2; j < lo; j++) s += x[j];
+                lo = lo2;
+                m = s / (double)(k - lo + 1);
+            }
+            for (j = lo; j <= k; j++) x[j] = m;
+        }
+    }
+}
+
 /* The steady state on nz layers of a unit column, no argument checks. */
 static void segremix__steady(int nz, double z0, double phim, double *phi)
 {
@@ -758,6 +785,7 @@ static void segremix__steady(int nz, double z0, double phim, double *phi)
         double a = phim / z0, b = (1.0 - phim) / z0;
         double u0 = -a - segremix__log1mexp(a) + segremix__log1mexp(b);
         segremix__logistic_layers(nz, u0, dz / z0, phi);
+        segremix__nonincreasing(nz, phi);
     }
 }
 
@@ -1252,9 +1280,9 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
 }
 
 /* The shape of a column: the number of interior extrema (sign changes of the differences
-   larger than 4 eps) and, in *first, the direction (+1 up, -1 down, 0 flat) of its first
-   monotone piece. */
-static int segremix__shape(int nz, const double *u, int *first)
+   larger than 4 eps) and the directions (+1 up, -1 down, 0 flat) of its first and last
+   monotone pieces (both, so that the test reads the same on the mirrored column). */
+static int segremix__shape(int nz, const double *u, int *first, int *lastdir)
 {
     int k, n = 0, last = 0;
     *first = 0;
@@ -1267,6 +1295,7 @@ static int segremix__shape(int nz, const double *u, int *first)
             last = sg;
         }
     }
+    *lastdir = last;
     return n;
 }
 
@@ -1309,10 +1338,10 @@ static void segremix__ars222(int nz, double c, double r, double gam, double *u,
     /* Its diffusion stages amplify the modes with D tau lambda > 2.4 by a negative factor
        (R(z) = (1 + (1 - 2 gamma) z)/(1 - gamma z)^2): wiggles, or a whole profile that
        inverts, which the solution never does. A sub-step that adds an interior extremum,
-       or turns the column's first monotone piece round, is redone at first order too. */
+       or turns the column's first or last monotone piece round, is redone at first order too. */
     if (ok) {
-        int f0, f1, n0 = segremix__shape(nz, save, &f0), n1 = segremix__shape(nz, u, &f1);
-        if (n1 > n0 || (n1 == n0 && f0 != 0 && f1 == -f0)) ok = 0;
+        int f0, f1, l0, l1, n0 = segremix__shape(nz, save, &f0, &l0), n1 = segremix__shape(nz, u, &f1, &l1);
+        if (n1 > n0 || (n1 == n0 && ((f0 != 0 && f1 == -f0) || (l0 != 0 && l1 == -l0)))) ok = 0;
     }
     if (!ok) {
         if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
@@ -1331,6 +1360,17 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *phi, 
     int n, have_be = 0;
     if (r <= 0.0) {
         for (n = 0; n < nsub; n++) segremix__seg2(nz, c, phi, rest, rest + (nz + 1));
+        return;
+    }
+    if (r * (2.0 - 2.0 * SEGREMIX_COS(SEGREMIX__PI / (double)nz)) > 1.0 / (1.0 - 2.0 * gam)) {
+        /* D tau lambda_1 > 2.41: ARS(2,2,2) would give every mode, the slowest included, a
+           negative amplification; its sub-steps would all be redone, so the call is first
+           order from the start (the same for a column and its mirror image). */
+        segremix__be_pivots(nz, r, inv_be);
+        for (n = 0; n < nsub; n++) {
+            if (c > 0.0) segremix__seg1(nz, c, phi);
+            segremix__be_solve(nz, inv_be, phi, rest);
+        }
         return;
     }
     segremix__be_pivots(nz, gam * r, inv);

@@ -1172,8 +1172,9 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
     m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
     if (m > 0.5 * (double)nz) {
         /* even two layers would need more than max_substeps at this Courant number: let
-           it rise to the scheme's stability limit before giving up to the steady state */
-        cour = p->order == 2 ? 0.5 : 1.0;
+           it rise to the default (0.9, or 0.45 at order 2; at the stability limit itself
+           round-off grows) before giving up to the steady state */
+        cour = p->order == 2 ? 0.45 : 0.9;
         need = SEGREMIX_CEIL(p->S * dt / (cour * dz));
         if (!(need >= 1.0)) need = 1.0;
         m = need <= (double)p->max_substeps ? 1.0 : SEGREMIX_CEIL(need / (double)p->max_substeps);
@@ -1279,26 +1280,6 @@ static void segremix__seg2(int nz, double c, double *phi, double *t1, double *t2
     for (k = 0; k < nz; k++) phi[k] = 0.5 * (phi[k] + t2[k]);
 }
 
-/* The shape of a column: the number of interior extrema (sign changes of the differences
-   larger than 4 eps) and the directions (+1 up, -1 down, 0 flat) of its first and last
-   monotone pieces (both, so that the test reads the same on the mirrored column). */
-static int segremix__shape(int nz, const double *u, int *first, int *lastdir)
-{
-    int k, n = 0, last = 0;
-    *first = 0;
-    for (k = 1; k < nz; k++) {
-        double d = u[k] - u[k - 1];
-        int sg = d > 4.0 * DBL_EPSILON ? 1 : (d < -4.0 * DBL_EPSILON ? -1 : 0);
-        if (sg != 0) {
-            if (last == 0) *first = sg;
-            else if (sg != last) n++;
-            last = sg;
-        }
-    }
-    *lastdir = last;
-    return n;
-}
-
 /* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
    explicit MUSCL-Godunov segregation, implicit L-stable diffusion, second order, unsplit,
    and a steady state of the full discrete operator is a fixed point (no splitting error
@@ -1308,9 +1289,8 @@ static int segremix__shape(int nz, const double *u, int *first, int *lastdir)
    E the explicit segregation increment (c = S tau/dz), B the diffusion. Both implicit
    stages use the same pivots (inv, for gamma r). Every stage is in flux form, so mass is
    conserved; pure phases stay pure. Where u' leaves [0,1] (delta < 0 makes the
-   explicit combination non-convex at sharp fronts) or gains an interior extremum, the
-   sub-step is redone at first order (Godunov + backward Euler, pivots inv_be built on
-   first use), whose result is bounded and monotone. */
+   explicit combination non-convex at sharp fronts), the sub-step is redone at first
+   order (Godunov + backward Euler, pivots inv_be built on first use). */
 static void segremix__ars222(int nz, double c, double r, double gam, double *u,
                              const double *inv, double *inv_be, int *have_be, double *ws)
 {
@@ -1335,14 +1315,6 @@ static void segremix__ars222(int nz, double c, double r, double gam, double *u,
     segremix__be_solve(nz, inv, u, q);
     for (k = 0; k < nz; k++)
         if (!(u[k] >= -1e-14 && u[k] <= 1.0 + 1e-14)) ok = 0;
-    /* Its diffusion stages amplify the modes with D tau lambda > 2.4 by a negative factor
-       (R(z) = (1 + (1 - 2 gamma) z)/(1 - gamma z)^2): wiggles, or a whole profile that
-       inverts, which the solution never does. A sub-step that adds an interior extremum,
-       or turns the column's first or last monotone piece round, is redone at first order too. */
-    if (ok) {
-        int f0, f1, l0, l1, n0 = segremix__shape(nz, save, &f0, &l0), n1 = segremix__shape(nz, u, &f1, &l1);
-        if (n1 > n0 || (n1 == n0 && ((f0 != 0 && f1 == -f0) || (l0 != 0 && l1 == -l0)))) ok = 0;
-    }
     if (!ok) {
         if (!*have_be) { segremix__be_pivots(nz, r, inv_be); *have_be = 1; }
         memcpy(u, save, (size_t)nz * sizeof(double));
@@ -1362,10 +1334,25 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *phi, 
         for (n = 0; n < nsub; n++) segremix__seg2(nz, c, phi, rest, rest + (nz + 1));
         return;
     }
-    if (r * (2.0 - 2.0 * SEGREMIX_COS(SEGREMIX__PI / (double)nz)) > 1.0 / (1.0 - 2.0 * gam)) {
-        /* D tau lambda_1 > 2.41: ARS(2,2,2) would give every mode, the slowest included, a
-           negative amplification; its sub-steps would all be redone, so the call is first
-           order from the start (the same for a column and its mirror image). */
+    if (r <= 1e-3) {
+        /* diffusion too weak within a sub-step to need the IMEX coupling: Heun's method
+           (convex, bounded, no fallback to decide) and a backward-Euler step; the splitting
+           error is of the size of r */
+        segremix__be_pivots(nz, r, inv_be);
+        for (n = 0; n < nsub; n++) {
+            if (c > 0.0) segremix__seg2(nz, c, phi, rest, rest + (nz + 1));
+            segremix__be_solve(nz, inv_be, phi, rest);
+        }
+        return;
+    }
+    if (r * (2.0 - 2.0 * SEGREMIX_COS(SEGREMIX__PI / (double)nz)) > 0.25) {
+        /* ARS(2,2,2)'s diffusion stages amplify the modes with D tau lambda > 2.41 by a
+           negative factor, R(z) = (1 + (1 - 2 gamma) z)/(1 - gamma z)^2: wiggles, or a
+           profile that inverts, which the solution never does. When the sub-step is not
+           short against the column's own diffusion time (D tau lambda_1 > 0.25, about
+           D tau/h^2 > 0.025) such modes carry the solution, and the call is first order
+           from the start. The rule depends on r and nz only, so a column and its mirror
+           image are treated alike. */
         segremix__be_pivots(nz, r, inv_be);
         for (n = 0; n < nsub; n++) {
             if (c > 0.0) segremix__seg1(nz, c, phi);

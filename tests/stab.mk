@@ -13,6 +13,8 @@
 STAB_SAN    := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 STAB_STRICT := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror
 FUZZ_SECONDS ?= 60
+# 0: a new random seed each run; CI fixes it so that its bounded run is reproducible
+FUZZ_SEED ?= 0
 # checks that accept a step count run shorter under the slow tools
 STAB_SLOW_ENV := SEGREMIX_LONGRUN_STEPS=100000
 
@@ -100,7 +102,7 @@ $(BUILD)/fuzz/fuzz_step: tests/fuzz/fuzz_step.c $(HDR) tests/stab_common.h
 fuzz: $(BUILD)/fuzz/fuzz_step
 	@mkdir -p $(BUILD)/fuzz/corpus
 	@cp -n tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/ 2>/dev/null || true
-	@$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
+	@$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
 	  $(BUILD)/fuzz/corpus > $(BUILD)/fuzz/log 2>&1; rc=$$?; \
 	  grep -E 'stat::number_of_executed_units|stat::average_exec_per_sec|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log | head -20; \
 	  if [ $$rc -eq 0 ]; then echo "fuzz_step: 1 passed, 0 failed"; else tail -30 $(BUILD)/fuzz/log; echo "fuzz_step: 0 passed, 1 failed"; fi; \

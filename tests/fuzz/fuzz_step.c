@@ -249,7 +249,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     {
-        double e = stab_sym_err(phi, flip, nz), tol = 32.0 * (double)(st.substeps + 2) * STAB_EPS + 32.0 * nz * STAB_EPS;
+        /* An order-2 sub-step rounds about five times as much as an order-1 one: two
+           reconstructed flux passes per stage and stage weights |delta| + |1 - delta| +
+           |1 - gamma|/gamma = 4.8 (ARS(2,2,2)), or two passes of Heun; hence the factor. */
+        double per = p.order == 2 ? 5.0 * 32.0 : 32.0;
+        double e = stab_sym_err(phi, flip, nz), tol = per * (double)(st.substeps + 2) * STAB_EPS + 32.0 * nz * STAB_EPS;
         if (e > tol) FZ_FAIL("symmetry defect %.3g > %.3g (regime %d, %d sub-steps)", e, tol, st.regime, st.substeps);
     }
     return 0;

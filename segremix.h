@@ -1797,12 +1797,14 @@ static void segremix__pivots(int nz, double r, double *inv, ptrdiff_t s)
    (measured: 122 against 282 ns for one column of 100 layers). INV holds nz pivots,
    then PP and MM (nz each), lane-major like X. Q must hold the padded faces (zero from
    nz on). */
-SEGREMIX__INLINE void segremix__k_solve(const int W, int nz, const double *INV, const double *X,
-                                        double *Q)
+SEGREMIX__INLINE void segremix__k_solve(const int W, int nz, const double *SEGREMIX__RESTRICT INV,
+                                        const double *SEGREMIX__RESTRICT X,
+                                        double *SEGREMIX__RESTRICT Q)
 {
     int m = nz / 2, T = m - 1, B = nz - 1 - m, i, l;
     const size_t w = (size_t)W;
-    const double *PP = INV + (size_t)nz * w, *MM = PP + (size_t)nz * w;
+    const double *SEGREMIX__RESTRICT PP = INV + (size_t)nz * w;
+    const double *SEGREMIX__RESTRICT MM = PP + (size_t)nz * w;
     double y[SEGREMIX__MAXW], z[SEGREMIX__MAXW];
 #define SEGREMIX__A(A, k) (A)[(size_t)(k) * w + (size_t)l]
     for (i = 1; i < nz; i++) /* the right-hand sides of every face */
@@ -1914,7 +1916,7 @@ SEGREMIX__INLINE void segremix__k_start(const int W, int nz, double *X, double *
 {
     int n = segremix__padded(nz) * W, i;
     for (i = 0; i < n; i++) ERR[i] = 0.0;
-    for (i = nz * W; i < n; i++) X[i] = 0.0;
+    for (i = nz * W; i < n + W; i++) X[i] = 0.0; /* the pad, and a layer the scan reads */
     for (i = -W; i < 0; i++) X[i] = 0.0;
     for (i = nz * W; i < n + W; i++) { G[i] = 0.0; Q[i] = 0.0; }
 }
@@ -1932,14 +1934,15 @@ SEGREMIX__INLINE void segremix__k_start(const int W, int nz, double *X, double *
    makes no rise with its neighbour (E > 0: not above the layer below; E < 0: not below
    the layer above), so a column uniform to a few ulps (found by the fuzzer: a dip of one
    ulp deepened by E) stays so; the top and the base always qualify for the sign that
-   needs them. A tie goes to the lowest k, or to the highest when E < 0, so the choice is
-   the same for every W; when no layer qualifies (a column pure to within about 1e6 |E|)
+   needs them. A tie goes to the lowest k for the largest layer and to the highest k for
+   the smallest (where a search from that end stops soonest in a non-increasing column),
+   so the choice is the same for every W; when no layer qualifies (a column pure to within about 1e6 |E|)
    E is dropped. Giving each layer back its own caught part instead was tried: under
    strong diffusion it undoes the solve's smoothing and makes rises of 5 eps. Then the
    bound to [0,1], as every call ends. */
 /* E given back to lane l of X (the two additions above), then the bound when anything
    (out, the OR of the bit tests of the values before) or an added layer is outside. */
-static void segremix__give_back(int nz, double *x, ptrdiff_t w, double E, int kx, int kn,
+SEGREMIX__INLINE void segremix__give_back(int nz, double *x, ptrdiff_t w, double E, int kx, int kn,
                                 uint64_t out)
 {
     uint64_t K = SEGREMIX__TOP(0x3ff0000000000000ull);
@@ -1966,36 +1969,86 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
                                          int l0, int l1)
 {
     const uint64_t K = SEGREMIX__TOP(0x3ff0000000000000ull);
-    const size_t w = (size_t)W;
-    int k, l, np = segremix__padded(nz);
-    for (l = l0; l < l1; l++) {
-        double *x = X + l;
-        const double *e = ERR + l;
-        double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, E, T, vx = 0.0, vn = 2.0;
-        int kx = -1, kn = -1, neg;
-        uint64_t out = 0;
-        for (k = 0; k < np; k += 4) {
-            a0 += e[(size_t)k * w];
-            a1 += e[(size_t)(k + 1) * w];
-            a2 += e[(size_t)(k + 2) * w];
-            a3 += e[(size_t)(k + 3) * w];
+    const size_t w = (size_t)W, bw = SEGREMIX__B * w;
+    const size_t n = (size_t)segremix__padded(nz) * w;
+    /* Per cell j of a block of B layers x W lanes (lane j % W, layer j / W of the block):
+       the sums of the caught parts, then the best value of each rule among the layers
+       of that position, with a fixed count and selects of values only, so that the
+       passes vectorise even at -O2 (the lanes for W > 1, the B layers of a block for
+       W = 1). Then, per lane, the positions merged and the layer holding the value
+       found by a search that stops at the first hit. Every lane gets what W = 1 gives. */
+    double acc[SEGREMIX__B * SEGREMIX__MAXW], Eb[SEGREMIX__B * SEGREMIX__MAXW];
+    double Tb[SEGREMIX__B * SEGREMIX__MAXW], kb[SEGREMIX__B * SEGREMIX__MAXW];
+    double vx[SEGREMIX__B * SEGREMIX__MAXW], vn[SEGREMIX__B * SEGREMIX__MAXW];
+    uint64_t out[SEGREMIX__B * SEGREMIX__MAXW];
+    size_t i, j;
+    int l;
+    for (j = 0; j < bw; j++) {
+        acc[j] = 0.0;
+        vx[j] = 0.0;
+        vn[j] = 2.0;
+        out[j] = 0;
+        kb[j] = (double)(j / w);
+    }
+    for (i = 0; i < n; i += bw) {
+        const double *SEGREMIX__RESTRICT e = ERR + i;
+        for (j = 0; j < bw; j++) acc[j] += e[j];
+    }
+    for (j = 0; j < w; j++) {
+        /* four partial sums by k mod 4, the same order for every W */
+        double E = (acc[j] + acc[w + j]) + (acc[2 * w + j] + acc[3 * w + j]);
+        for (i = 0; i < SEGREMIX__B; i++) {
+            Eb[i * w + j] = E;
+            /* |E| after the first addition is at most |E|, so T serves both additions */
+            Tb[i * w + j] = 1048576.0 * SEGREMIX_FABS(E);
         }
-        E = (a0 + a1) + (a2 + a3);
-        /* |E| after the first addition is at most |E|, so T serves both additions */
-        T = 1048576.0 * SEGREMIX_FABS(E);
-        neg = E < 0.0;
-        for (k = 0; k < nz; k++) {
-            double v = x[(size_t)k * w];
-            uint64_t u = segremix__bits(v);
+    }
+    for (i = 0; i < n; i += bw) {
+        const double *SEGREMIX__RESTRICT xk = X + i, *xd = xk - w, *xu = xk + w;
+        const double k0 = (double)(i / w);
+        for (j = 0; j < bw; j++) {
+            double v = xk[j], e = Eb[j], ve = v + e, kd = k0 + kb[j];
             /* no rise made: a positive E not above the layer below, a negative one not
-               below the layer above */
-            int ok = neg ? (k == nz - 1 || x[(size_t)(k + 1) * w] <= v + E)
-                         : (k == 0 || v + E <= x[(size_t)(k - 1) * w]);
-            if (ok && v > vx && v < 1.0) { vx = v; kx = k; }
-            if (ok && v >= T && (v < vn || (neg && v == vn))) { vn = v; kn = k; }
-            out |= u | (u + K);
+               below the layer above. The base always qualifies (lo = 2 there); so does
+               the top, as the layer above it (pad, or the scan's extra layer) holds
+               0 <= v + E for every v >= T. Pad layers hold 0, which no rule takes when
+               E != 0 (and when E == 0 nothing is given). */
+            double lo = kd == 0.0 ? 2.0 : xd[j], hi = xu[j];
+            double lim = e < 0.0 ? hi : ve, ref = e < 0.0 ? ve : lo;
+            double a = ve <= lo && v < 1.0 ? v : 0.0;     /* the largest layer below 1 */
+            double b = lim <= ref && v >= Tb[j] ? v : 2.0; /* the smallest >= T */
+            uint64_t u = segremix__bits(v);
+            vx[j] = a > vx[j] ? a : vx[j];
+            vn[j] = b < vn[j] ? b : vn[j];
+            out[j] |= u | (u + K);
         }
-        segremix__give_back(nz, x, W, E, kx, kn, out);
+    }
+    for (l = l0; l < l1; l++) {
+        size_t q;
+        double E = Eb[l], bx = vx[l], bn = vn[l], *x = X + l;
+        uint64_t o = out[l];
+        int k, kx = -1, kn = -1;
+        for (q = w + (size_t)l; q < bw; q += w) {
+            bx = vx[q] > bx ? vx[q] : bx;
+            bn = vn[q] < bn ? vn[q] : bn;
+            o |= out[q];
+        }
+        /* the lowest layer holding the largest value, the highest holding the smallest */
+        if (E > 0.0 && bx > 0.0)
+            for (k = 0; k < nz; k++)
+                if (x[(size_t)k * w] == bx && (k == 0 || bx + E <= x[(size_t)(k - 1) * w])) {
+                    kx = k;
+                    break;
+                }
+        if (E != 0.0 && bn < 2.0)
+            for (k = nz - 1; k >= 0; k--)
+                if (x[(size_t)k * w] == bn &&
+                    (E < 0.0 ? k == nz - 1 || x[(size_t)(k + 1) * w] <= bn + E
+                             : k == 0 || bn + E <= x[(size_t)(k - 1) * w])) {
+                    kn = k;
+                    break;
+                }
+        segremix__give_back(nz, x, W, E, kx, kn, o);
     }
 }
 
@@ -2243,13 +2296,15 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *X,
    SEGREMIX_NO_VECTOR_EXTENSIONS) keeps the build's own code only. */
 typedef void (*segremix__sub_fn)(int nz, int nsub, const double *CB, double kap, double ps,
                                  int seg, int dif, double *X, double *G, double *Q,
-                                 const double *INV, double *ERR);
+                                 const double *INV, double *ERR, int l0, int l1);
+/* nsub sub-steps, then lanes l0..l1-1 finished (segremix__k_finish; none if l0 == l1) */
 #define SEGREMIX__SUB_FN(name, W, attr)                                                    \
     attr static void name(int nz, int nsub, const double *CB, double kap, double ps,        \
                           int seg, int dif, double *X, double *G, double *Q,                \
-                          const double *INV, double *ERR)                                   \
+                          const double *INV, double *ERR, int l0, int l1)                   \
     {                                                                                       \
         segremix__k_substeps(W, nz, nsub, CB, kap, ps, seg, dif, X, G, Q, INV, ERR);        \
+        if (l1 > l0) segremix__k_finish(W, nz, X, ERR, l0, l1);                             \
     }
 SEGREMIX__SUB_FN(segremix__sub1_base, 1, )
 SEGREMIX__SUB_FN(segremix__subw_base, SEGREMIX__MAXW, )
@@ -2283,8 +2338,7 @@ static void segremix__order1(int n, double c, double r, int nsub, double *X,
     segremix__k_start(1, n, X, w->G, w->Q, w->ERR);
     if (r > 0.0) segremix__pivots(n, r, w->INV, 1);
     segremix__sub_for(1)(n, nsub, CB, w->kap, w->ps, c > 0.0, r > 0.0, X, w->G, w->Q, w->INV,
-                         w->ERR);
-    segremix__k_finish(1, n, X, w->ERR, 0, 1);
+                         w->ERR, 0, 1);
 }
 
 static void segremix__substeps(int order, int n, double c, double r, int nsub, double *X,
@@ -4013,7 +4067,9 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 for (k = 0; k < nz; k++)
                     memcpy(X + (size_t)k * SEGREMIX__W, phi + (ptrdiff_t)k * ls + j0,
                            SEGREMIX__W * sizeof(double));
-                for (i = 0; i < SEGREMIX__W; i++) segremix__take_in(nz, X + i, SEGREMIX__W);
+                /* one pass over the block; a lane with nothing outside is left as it is */
+                if (segremix__outside(nz * SEGREMIX__W, X, 1))
+                    for (i = 0; i < SEGREMIX__W; i++) segremix__take_in(nz, X + i, SEGREMIX__W);
             } else {
                 for (i = 0; i < SEGREMIX__W; i++) {
                     int j = j0 + lane[i < nb ? i : 0];
@@ -4040,18 +4096,24 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 memcpy(RP, r8, sizeof r8);
                 have_piv = 1;
             }
-            for (n = 1; n <= nmax; n++) {
-                sub(nz, 1, CB, p->kappa, ps, p->S > 0.0, p->D > 0.0, X, G, Q, INV, ERR);
-                if (n < nmax) /* lanes whose own count ends here leave the block (the lane
-                                 goes on being computed, and is not used again) */
+            /* the sub-steps in stretches up to the next lane's own count; the lanes whose
+               count ends there leave the block, finished (the lane goes on being computed,
+               and is not used again); the last stretch finishes every lane */
+            for (n = 0; n < nmax;) {
+                int nn = nmax;
+                for (i = 0; i < nb; i++)
+                    if (ns[lane[i]] > n && ns[lane[i]] < nn) nn = ns[lane[i]];
+                sub(nz, nn - n, CB, p->kappa, ps, p->S > 0.0, p->D > 0.0, X, G, Q, INV, ERR, 0,
+                    nn == nmax ? SEGREMIX__W : 0);
+                if (nn < nmax)
                     for (i = 0; i < nb; i++)
-                        if (ns[lane[i]] == n) {
-                            segremix__k_finish(SEGREMIX__W, nz, X, ERR, i, i + 1);
+                        if (ns[lane[i]] == nn) {
+                            sub(nz, 0, CB, p->kappa, ps, 0, 0, X, G, Q, INV, ERR, i, i + 1);
                             segremix__lane_out(nz, X, i, phi + (ptrdiff_t)(j0 + lane[i]) * cs, ls);
                             ns[lane[i]] = -1;
                         }
+                n = nn;
             }
-            segremix__k_finish(SEGREMIX__W, nz, X, ERR, 0, SEGREMIX__W);
             if (whole && nmin == nmax) {
                 for (k = 0; k < nz; k++)
                     memcpy(phi + (ptrdiff_t)k * ls + j0, X + (size_t)k * SEGREMIX__W,

@@ -111,6 +111,7 @@ $(BUILD)/fuzz/fuzz_columns: tests/fuzz/fuzz_columns.c $(HDR)
 fuzz: $(BUILD)/fuzz/fuzz_step $(BUILD)/fuzz/fuzz_columns
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/corpus_columns
 	@cp -n tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/ 2>/dev/null || true
+	@cp -n tests/fuzz/corpus_columns/* $(BUILD)/fuzz/corpus_columns/ 2>/dev/null || true
 	@p=0; f=0; \
 	$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
 	  $(BUILD)/fuzz/corpus > $(BUILD)/fuzz/log 2>&1; rc=$$?; \

@@ -1747,16 +1747,29 @@ static void segremix__pivots(int nz, double r, double *inv, ptrdiff_t s)
     double id = 1.0 / r, d = 2.0 + id, lo, hi;
     if (P >= 1) inv[s] = 1.0 / d;
     if (id >= 0.5) {
-        double lam = 2.0 / (d + SEGREMIX_SQRT(id * (4.0 + id))), t = lam * lam, tk = t * t;
-        for (k = 2; k <= P; k++) {
-            double tk1 = tk * t;
-            if (tk < 1e-17) {
-                for (; k <= P; k++) inv[k * s] = lam;
-                break;
-            }
-            inv[k * s] = lam * (1.0 - tk) / (1.0 - tk1);
-            tk = tk1;
+        /* the powers t^k in four independent chains (k mod 4), so that neither the
+           multiplies nor the divides wait on each other */
+        double lam = 2.0 / (d + SEGREMIX_SQRT(id * (4.0 + id))), t = lam * lam;
+        double t2 = t * t, t4 = t2 * t2, pw[4];
+        int j;
+        pw[0] = t2; pw[1] = t2 * t; pw[2] = t4; pw[3] = t4 * t;
+        for (k = 2; k <= P; k += 4) {
+            if (pw[0] * t < 1e-6) break;
+            for (j = 0; j < 4 && k + j <= P; j++)
+                inv[(k + j) * s] = lam * (1.0 - pw[j]) / (1.0 - pw[j] * t);
+            for (j = 0; j < 4; j++) pw[j] *= t4;
         }
+        /* then 1/(1 - x) = 1 + x (1 + x) to below half an ulp (x = t^(k+1) < 1e-6,
+           the rest x^3 < 1e-18): no divide */
+        for (; k <= P; k += 4) {
+            if (pw[0] < 1e-17) break; /* t^k below 1e-17: lam to the last bit */
+            for (j = 0; j < 4 && k + j <= P; j++) {
+                double x = pw[j] * t;
+                inv[(k + j) * s] = lam * (1.0 - pw[j]) * (1.0 + x * (1.0 + x));
+            }
+            for (j = 0; j < 4; j++) pw[j] *= t4;
+        }
+        for (; k <= P; k++) inv[k * s] = lam;
     } else {
         for (k = 2; k <= P; k++) {
             inv[k * s] = 1.0 / (d - inv[(k - 1) * s]);
@@ -1775,13 +1788,17 @@ static void segremix__pivots(int nz, double r, double *inv, ptrdiff_t s)
            downward in fours; at stride s after the nz pivots of every lane */
         double *PP = inv + (ptrdiff_t)nz * s, *MM = PP + (ptrdiff_t)nz * s;
         int T = m - 1, i, j;
+        /* (the running product in a register: through memory each factor would wait
+           for the store before it) */
         for (i = 2; i + 3 <= T; i += 4) {
-            PP[i * s] = inv[(i - 1) * s];
-            for (j = 1; j < 4; j++) PP[(i + j) * s] = inv[(i + j - 1) * s] * PP[(i + j - 1) * s];
+            double q = inv[(i - 1) * s];
+            PP[i * s] = q;
+            for (j = 1; j < 4; j++) PP[(i + j) * s] = q = inv[(i + j - 1) * s] * q;
         }
         for (i = T; i - 3 >= 1; i -= 4) {
-            MM[i * s] = inv[i * s];
-            for (j = 1; j < 4; j++) MM[(i - j) * s] = inv[(i - j) * s] * MM[(i - j + 1) * s];
+            double q = inv[i * s];
+            MM[i * s] = q;
+            for (j = 1; j < 4; j++) MM[(i - j) * s] = q = inv[(i - j) * s] * q;
         }
     }
 }
@@ -1813,35 +1830,60 @@ SEGREMIX__INLINE void segremix__k_solve(const int W, int nz, const double *SEGRE
         y[l] = T >= 1 ? SEGREMIX__A(Q, 1) : 0.0;
         z[l] = T >= 1 ? SEGREMIX__A(Q, nz - 1) : 0.0;
     }
-    for (i = 2; i + 3 <= T; i += 4)
+    /* (the top block and the bottom block as two lane loops: each touches rows of its
+       own, so that the lanes vectorise; for W = 1 the processor overlaps the two) */
+    for (i = 2; i + 3 <= T; i += 4) {
+        const int b = nz - i;
         for (l = 0; l < W; l++) {
-            const int b = nz - i;
             double a0 = SEGREMIX__A(Q, i), a1 = SEGREMIX__A(Q, i + 1) + SEGREMIX__A(INV, i) * a0;
             double a2 = SEGREMIX__A(Q, i + 2) + SEGREMIX__A(INV, i + 1) * a1;
             double a3 = SEGREMIX__A(Q, i + 3) + SEGREMIX__A(INV, i + 2) * a2;
-            double b0 = SEGREMIX__A(Q, b), b1 = SEGREMIX__A(Q, b - 1) + SEGREMIX__A(INV, i) * b0;
-            double b2 = SEGREMIX__A(Q, b - 2) + SEGREMIX__A(INV, i + 1) * b1;
-            double b3 = SEGREMIX__A(Q, b - 3) + SEGREMIX__A(INV, i + 2) * b2;
-            double yl = y[l], zl = z[l];
+            double yl = y[l];
             SEGREMIX__A(Q, i) = a0 + SEGREMIX__A(PP, i) * yl;
             SEGREMIX__A(Q, i + 1) = a1 + SEGREMIX__A(PP, i + 1) * yl;
             SEGREMIX__A(Q, i + 2) = a2 + SEGREMIX__A(PP, i + 2) * yl;
+            y[l] = a3 + SEGREMIX__A(PP, i + 3) * yl;
+            SEGREMIX__A(Q, i + 3) = y[l];
+        }
+        for (l = 0; l < W; l++) {
+            double b0 = SEGREMIX__A(Q, b), b1 = SEGREMIX__A(Q, b - 1) + SEGREMIX__A(INV, i) * b0;
+            double b2 = SEGREMIX__A(Q, b - 2) + SEGREMIX__A(INV, i + 1) * b1;
+            double b3 = SEGREMIX__A(Q, b - 3) + SEGREMIX__A(INV, i + 2) * b2;
+            double zl = z[l];
             SEGREMIX__A(Q, b) = b0 + SEGREMIX__A(PP, i) * zl;
             SEGREMIX__A(Q, b - 1) = b1 + SEGREMIX__A(PP, i + 1) * zl;
             SEGREMIX__A(Q, b - 2) = b2 + SEGREMIX__A(PP, i + 2) * zl;
-            y[l] = a3 + SEGREMIX__A(PP, i + 3) * yl;
             z[l] = b3 + SEGREMIX__A(PP, i + 3) * zl;
-            SEGREMIX__A(Q, i + 3) = y[l];
             SEGREMIX__A(Q, b - 3) = z[l];
         }
-    for (; i <= T; i++)
+    }
+    for (; i <= T; i++) {
         for (l = 0; l < W; l++) {
             y[l] = SEGREMIX__A(Q, i) + y[l] * SEGREMIX__A(INV, i - 1);
-            z[l] = SEGREMIX__A(Q, nz - i) + z[l] * SEGREMIX__A(INV, i - 1);
             SEGREMIX__A(Q, i) = y[l];
+        }
+        for (l = 0; l < W; l++) {
+            z[l] = SEGREMIX__A(Q, nz - i) + z[l] * SEGREMIX__A(INV, i - 1);
             SEGREMIX__A(Q, nz - i) = z[l];
         }
-    for (l = 0; l < W; l++) {
+    }
+    if (T >= 1) { /* nz >= 4: the general code below, with its tests hoisted */
+        if (B > T)
+            for (l = 0; l < W; l++) {
+                z[l] = SEGREMIX__A(Q, m + 1) + z[l] * SEGREMIX__A(INV, T);
+                SEGREMIX__A(Q, m + 1) = z[l];
+            }
+        for (l = 0; l < W; l++)
+            SEGREMIX__A(Q, m) = ((SEGREMIX__A(Q, m) + y[l] * SEGREMIX__A(INV, T)) +
+                                 z[l] * SEGREMIX__A(INV, B)) * INV[l];
+        if (B > T)
+            for (l = 0; l < W; l++)
+                SEGREMIX__A(Q, m + 1) = (SEGREMIX__A(Q, m + 1) + SEGREMIX__A(Q, m)) * SEGREMIX__A(INV, B);
+        for (l = 0; l < W; l++) {
+            y[l] = SEGREMIX__A(Q, T + 1);
+            z[l] = SEGREMIX__A(Q, nz - T - 1);
+        }
+    } else for (l = 0; l < W; l++) {
         double rhs = SEGREMIX__A(Q, m);
         if (B > T) { /* nz odd: one more bottom row, face m+1 */
             z[l] = SEGREMIX__A(Q, m + 1) + (T >= 1 ? z[l] * SEGREMIX__A(INV, T) : 0.0);
@@ -1855,36 +1897,43 @@ SEGREMIX__INLINE void segremix__k_solve(const int W, int nz, const double *SEGRE
         y[l] = T >= 1 ? SEGREMIX__A(Q, T + 1) : 0.0;
         z[l] = T >= 1 ? SEGREMIX__A(Q, nz - T - 1) : 0.0;
     }
-    for (i = T; i - 3 >= 1; i -= 4)
+    for (i = T; i - 3 >= 1; i -= 4) {
+        const int b = nz - i;
         for (l = 0; l < W; l++) {
-            const int b = nz - i;
             double a0 = SEGREMIX__A(Q, i) * SEGREMIX__A(INV, i);
             double a1 = (SEGREMIX__A(Q, i - 1) + a0) * SEGREMIX__A(INV, i - 1);
             double a2 = (SEGREMIX__A(Q, i - 2) + a1) * SEGREMIX__A(INV, i - 2);
             double a3 = (SEGREMIX__A(Q, i - 3) + a2) * SEGREMIX__A(INV, i - 3);
+            double ct = y[l];
+            SEGREMIX__A(Q, i) = a0 + SEGREMIX__A(MM, i) * ct;
+            SEGREMIX__A(Q, i - 1) = a1 + SEGREMIX__A(MM, i - 1) * ct;
+            SEGREMIX__A(Q, i - 2) = a2 + SEGREMIX__A(MM, i - 2) * ct;
+            y[l] = a3 + SEGREMIX__A(MM, i - 3) * ct;
+            SEGREMIX__A(Q, i - 3) = y[l];
+        }
+        for (l = 0; l < W; l++) {
             double b0 = SEGREMIX__A(Q, b) * SEGREMIX__A(INV, i);
             double b1 = (SEGREMIX__A(Q, b + 1) + b0) * SEGREMIX__A(INV, i - 1);
             double b2 = (SEGREMIX__A(Q, b + 2) + b1) * SEGREMIX__A(INV, i - 2);
             double b3 = (SEGREMIX__A(Q, b + 3) + b2) * SEGREMIX__A(INV, i - 3);
-            double ct = y[l], cb = z[l];
-            SEGREMIX__A(Q, i) = a0 + SEGREMIX__A(MM, i) * ct;
-            SEGREMIX__A(Q, i - 1) = a1 + SEGREMIX__A(MM, i - 1) * ct;
-            SEGREMIX__A(Q, i - 2) = a2 + SEGREMIX__A(MM, i - 2) * ct;
+            double cb = z[l];
             SEGREMIX__A(Q, b) = b0 + SEGREMIX__A(MM, i) * cb;
             SEGREMIX__A(Q, b + 1) = b1 + SEGREMIX__A(MM, i - 1) * cb;
             SEGREMIX__A(Q, b + 2) = b2 + SEGREMIX__A(MM, i - 2) * cb;
-            y[l] = a3 + SEGREMIX__A(MM, i - 3) * ct;
             z[l] = b3 + SEGREMIX__A(MM, i - 3) * cb;
-            SEGREMIX__A(Q, i - 3) = y[l];
             SEGREMIX__A(Q, b + 3) = z[l];
         }
-    for (; i >= 1; i--)
+    }
+    for (; i >= 1; i--) {
         for (l = 0; l < W; l++) {
             y[l] = (SEGREMIX__A(Q, i) + y[l]) * SEGREMIX__A(INV, i);
-            z[l] = (SEGREMIX__A(Q, nz - i) + z[l]) * SEGREMIX__A(INV, i);
             SEGREMIX__A(Q, i) = y[l];
+        }
+        for (l = 0; l < W; l++) {
+            z[l] = (SEGREMIX__A(Q, nz - i) + z[l]) * SEGREMIX__A(INV, i);
             SEGREMIX__A(Q, nz - i) = z[l];
         }
+    }
     for (l = 0; l < W; l++) Q[l] = 0.0;
 #undef SEGREMIX__A
 }

@@ -1803,6 +1803,89 @@ static void segremix__pivots(int nz, double r, double *inv, ptrdiff_t s)
     }
 }
 
+/* The pivots of W lanes at once (R: the r of each lane; INV lane-major, as the solve
+   reads it), with the very operations of segremix__pivots on every lane, so the bits are
+   those of W calls of it: the closed form's steps are chosen per lane and block as there
+   (its last form gives lam exactly once t^k < 1e-17, so lanes that got there early may go
+   on), and the recurrence reproduces its fixed point (so going on past it is the copy).
+   Lanes on different forms go one by one. */
+SEGREMIX__INLINE void segremix__k_pivots(const int W, int nz, const double *R, double *INV)
+{
+    const size_t w = (size_t)W;
+    int m = nz / 2, P = nz - 1 - m, T = m - 1, k, i, j, l, nclosed = 0;
+    double id[SEGREMIX__MAXW], d[SEGREMIX__MAXW], lam[SEGREMIX__MAXW], t[SEGREMIX__MAXW];
+    double t4[SEGREMIX__MAXW], pw[4][SEGREMIX__MAXW];
+    double *SEGREMIX__RESTRICT PP = INV + (size_t)nz * w, *SEGREMIX__RESTRICT MM = PP + (size_t)nz * w;
+#define SEGREMIX__A(A, k) (A)[(size_t)(k) * w + (size_t)l]
+    for (l = 0; l < W; l++) {
+        id[l] = 1.0 / R[l];
+        d[l] = 2.0 + id[l];
+        nclosed += id[l] >= 0.5;
+    }
+    if (nclosed != 0 && nclosed != W) {
+        for (l = 0; l < W; l++) segremix__pivots(nz, R[l], INV + l, W);
+        return;
+    }
+    if (P >= 1)
+        for (l = 0; l < W; l++) SEGREMIX__A(INV, 1) = 1.0 / d[l];
+    if (nclosed) {
+        for (l = 0; l < W; l++) {
+            double t2;
+            lam[l] = 2.0 / (d[l] + SEGREMIX_SQRT(id[l] * (4.0 + id[l])));
+            t[l] = lam[l] * lam[l];
+            t2 = t[l] * t[l];
+            t4[l] = t2 * t2;
+            pw[0][l] = t2; pw[1][l] = t2 * t[l]; pw[2][l] = t4[l]; pw[3][l] = t4[l] * t[l];
+        }
+        for (k = 2; k <= P; k += 4) {
+            int more = 0;
+            for (l = 0; l < W; l++) more |= pw[0][l] >= 1e-17;
+            if (!more) break;
+            for (j = 0; j < 4 && k + j <= P; j++)
+                for (l = 0; l < W; l++) {
+                    double q = pw[j][l], x = q * t[l];
+                    double a = lam[l] * (1.0 - q) / (1.0 - x);
+                    double b = lam[l] * (1.0 - q) * (1.0 + x * (1.0 + x));
+                    SEGREMIX__A(INV, k + j) = pw[0][l] * t[l] < 1e-6 ? b : a;
+                }
+            for (j = 0; j < 4; j++)
+                for (l = 0; l < W; l++) pw[j][l] *= t4[l];
+        }
+        for (; k <= P; k++)
+            for (l = 0; l < W; l++) SEGREMIX__A(INV, k) = lam[l];
+    } else {
+        for (k = 2; k <= P; k++) {
+            int moved = 0;
+            for (l = 0; l < W; l++) {
+                SEGREMIX__A(INV, k) = 1.0 / (d[l] - SEGREMIX__A(INV, k - 1));
+                moved |= SEGREMIX__A(INV, k) != SEGREMIX__A(INV, k - 1);
+            }
+            if (!moved) { /* every lane at its fixed point */
+                for (k++; k <= P; k++)
+                    for (l = 0; l < W; l++) SEGREMIX__A(INV, k) = SEGREMIX__A(INV, k - 1);
+                break;
+            }
+        }
+    }
+    for (l = 0; l < W; l++) {
+        double lo = m > 1 ? SEGREMIX__A(INV, m - 1) : 0.0, hi = P >= 1 ? SEGREMIX__A(INV, P) : 0.0;
+        INV[l] = 1.0 / ((d[l] - lo) - hi);
+    }
+    for (i = 2; i + 3 <= T; i += 4)
+        for (l = 0; l < W; l++) {
+            double q = SEGREMIX__A(INV, i - 1);
+            SEGREMIX__A(PP, i) = q;
+            for (j = 1; j < 4; j++) SEGREMIX__A(PP, i + j) = q = SEGREMIX__A(INV, i + j - 1) * q;
+        }
+    for (i = T; i - 3 >= 1; i -= 4)
+        for (l = 0; l < W; l++) {
+            double q = SEGREMIX__A(INV, i);
+            SEGREMIX__A(MM, i) = q;
+            for (j = 1; j < 4; j++) SEGREMIX__A(MM, i - j) = q = SEGREMIX__A(INV, i - j) * q;
+        }
+#undef SEGREMIX__A
+}
+
 /* Solve the system above for the right-hand side of X, W lanes at once; Q[k] = -q_k
    (the sign that segremix__k_update adds). No divide in either recurrence: the pivots
    were inverted once per call. Top rows 1..m-1 and bottom rows m+1..nz-1 are eliminated
@@ -2364,6 +2447,27 @@ SEGREMIX__SUB_FN(segremix__subw_base, SEGREMIX__MAXW, )
 SEGREMIX__SUB_FN(segremix__sub1_avx2, 1, __attribute__((target("avx2"))))
 SEGREMIX__SUB_FN(segremix__subw_avx2, SEGREMIX__MAXW, __attribute__((target("avx2"))))
 SEGREMIX__SUB_FN(segremix__subw_avx512, SEGREMIX__MAXW, __attribute__((target("avx512f"))))
+#endif
+
+#ifndef SEGREMIX_NO_COLUMNS
+/* the pivots of SEGREMIX__MAXW lanes (segremix__k_pivots), one per instruction set */
+typedef void (*segremix__piv_fn)(int nz, const double *R, double *INV);
+#define SEGREMIX__PIV_FN(name, attr) \
+    attr static void name(int nz, const double *R, double *INV) \
+    { segremix__k_pivots(SEGREMIX__MAXW, nz, R, INV); }
+SEGREMIX__PIV_FN(segremix__piv_base, )
+#ifdef SEGREMIX__DISPATCH
+SEGREMIX__PIV_FN(segremix__piv_avx2, __attribute__((target("avx2"))))
+SEGREMIX__PIV_FN(segremix__piv_avx512, __attribute__((target("avx512f"))))
+#endif
+static segremix__piv_fn segremix__piv_for(void)
+{
+#ifdef SEGREMIX__DISPATCH
+    if (__builtin_cpu_supports("avx512f")) return segremix__piv_avx512;
+    if (__builtin_cpu_supports("avx2")) return segremix__piv_avx2;
+#endif
+    return segremix__piv_base;
+}
 #endif
 
 /* the sub-step function for width W (1 or SEGREMIX__MAXW) on this CPU */
@@ -4135,13 +4239,15 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             }
             segremix__k_start(SEGREMIX__W, nz, X, G, Q, ERR);
             if (p->D > 0.0 && !(have_piv && memcmp(RP, r8, sizeof r8) == 0)) {
-                for (i = 0; i < SEGREMIX__W; i++) {
-                    if (i > 0 && r8[i] == r8[i - 1])
-                        for (k = 0; k < 3 * nz; k++)
-                            INV[(size_t)k * SEGREMIX__W + (size_t)i] = INV[(size_t)k * SEGREMIX__W + (size_t)i - 1];
-                    else
-                        segremix__pivots(nz, r8[i], INV + i, SEGREMIX__W);
-                }
+                int same = 1;
+                for (i = 1; i < SEGREMIX__W; i++) same &= r8[i] == r8[0];
+                if (same) { /* one lane's pivots, copied */
+                    segremix__pivots(nz, r8[0], INV, SEGREMIX__W);
+                    for (k = 0; k < 3 * nz; k++)
+                        for (i = 1; i < SEGREMIX__W; i++)
+                            INV[(size_t)k * SEGREMIX__W + (size_t)i] = INV[(size_t)k * SEGREMIX__W];
+                } else
+                    segremix__piv_for()(nz, r8, INV);
                 memcpy(RP, r8, sizeof r8);
                 have_piv = 1;
             }

@@ -220,12 +220,51 @@ static void test_bad_column(void *work1)
     free(work);
 }
 
+/* The pivots of 16 lanes that differ in r = D tau/dz^2 are built by one lane routine
+   (segremix__k_pivots) when every lane is on the same form (closed form for r <= 2, the
+   recurrence above), lane by lane otherwise: each case must give segremix_step's bits.
+   Depths are chosen so that r spans each case: 16 equal-count lanes (dt small enough for
+   one sub-step in every column), order 1, layer-major. */
+static void test_lane_pivots(void *work1)
+{
+    static const int nzs[] = {5, 8, 37, 100};
+    static const char *what[] = {"every lane r <= 2", "every lane r > 2", "mixed"};
+    int a, c, j, k;
+    for (a = 0; a < 4; a++)
+        for (c = 0; c < 3; c++) {
+            enum { NC = 16 };
+            int nz = nzs[a], rc, same = 1;
+            double h[NC], *phi = (double *)malloc(sizeof(double) * (size_t)(nz * NC));
+            double *col = (double *)malloc(sizeof(double) * (size_t)nz);
+            void *work = malloc(segremix_columns_work_size(nz, NC));
+            segremix_params p = segremix_params_default(1.0, 1.0);
+            double dt = 1e-3 / nz; /* one sub-step: S dt nz/h = 1e-3/h */
+            for (j = 0; j < NC; j++) {
+                /* r = D dt nz^2/h^2: r in [0.1, 1.9], [2.1, 40], or both */
+                double r = c == 0 ? 0.1 + 1.8 * j / (NC - 1.0) : c == 1 ? 2.1 + 38.0 * j / (NC - 1.0)
+                                                                 : (j % 2 ? 0.5 : 8.0) + 0.01 * j;
+                h[j] = sqrt(p.D * dt * nz * (double)nz / r);
+                for (k = 0; k < nz; k++) phi[k * NC + j] = 0.5 + 0.45 * sin(0.7 * k + j);
+            }
+            rc = segremix_step_columns(&p, nz, NC, h, dt, phi, NC, 1, NULL, 0, 0, work);
+            CHECK(rc == SEGREMIX_OK, "lane pivots nz %d, %s: rc %d", nz, what[c], rc);
+            for (j = 0; j < NC; j++) {
+                for (k = 0; k < nz; k++) col[k] = 0.5 + 0.45 * sin(0.7 * k + j);
+                segremix_step(&p, nz, h[j], dt, col, NULL, work1);
+                for (k = 0; k < nz; k++) same &= memcmp(&col[k], &phi[k * NC + j], sizeof(double)) == 0;
+            }
+            CHECK(same, "lane pivots nz %d, %s: step_columns gives segremix_step's bits", nz, what[c]);
+            free(phi); free(col); free(work);
+        }
+}
+
 int main(int argc, char **argv)
 {
     void *work1 = malloc(segremix_work_size(200));
     test_init(argc, argv);
     test_agree(work1);
     test_bad_column(work1);
+    test_lane_pivots(work1);
     free(work1);
     return test_summary(argv[0]);
 }

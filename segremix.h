@@ -103,8 +103,9 @@
      SEGREMIX_NO_COLUMNS      leave out the many-column step
      SEGREMIX_NO_VAR          leave out segremix_step_var (face-varying S and D)
      SEGREMIX_NO_DISPATCH     no run-time choice of AVX2 / AVX-512F copies of the sub-step
-                              kernel (GCC/Clang on x86-64 only): the build's own code, the
-                              same bits, slower (SEGREMIX_NO_VECTOR_EXTENSIONS: the same)
+                              kernel and the lanes' pivots (GCC/Clang on x86-64 only): the
+                              build's own code, the same bits, slower
+                              (SEGREMIX_NO_VECTOR_EXTENSIONS: the same)
      SEGREMIX_ALLOW_FAST_MATH in a -ffast-math unit, build the implementation under the
                               unit's own flags instead of in precise mode (or on a compiler
                               that has no precise mode, instead of the #error): the input

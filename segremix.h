@@ -1379,6 +1379,80 @@ static double segremix__end_slope(double u, double e, double b)
    fine averages of the reconstruction lie between its edge values, which lie in [0,1]
    and between the neighbouring coarse values: bounded, no new extrema, monotone data
    stay monotone. sl: nc doubles of scratch. O(nz + nc). */
+/* A sharp front on the coarse grid: a run of one or two coarse layers, each strictly between
+   its neighbours, between two near-plateaus (a layer within 1/20 of the run's jump of its
+   outer neighbour, or at a wall; a fan or a resolved logistic has outer differences of about
+   half the jump and more). Where the remixing length is below a quarter of a fine layer, such
+   a run is a front the coarse grid has smeared, which the linear reconstruction would spread
+   as a ramp over the layer. segremix__front: -1 if a..a+n-1 is no such run, else how far
+   its plateaus are from flat (the larger outer difference over the jump, below 1/20). */
+static double segremix__front(int nc, const double *vc, int a, int n)
+{
+    int b = a + n - 1, k, ok;
+    double lo, hi, j, dl, dh;
+    if (a < 1 || b + 1 >= nc) return -1.0;
+    lo = vc[a - 1];
+    hi = vc[b + 1];
+    j = SEGREMIX_FABS(hi - lo);
+    dl = a - 1 == 0 ? 0.0 : SEGREMIX_FABS(vc[a - 2] - lo);
+    dh = b + 1 == nc - 1 ? 0.0 : SEGREMIX_FABS(vc[b + 2] - hi);
+    ok = dl <= 0.05 * j && dh <= 0.05 * j;
+    /* strictly between by a margin (1e-9 of the jump), so that no decision rests on a
+       difference of round-off, which is not the same in a column and its mirror image
+       (tails of 1e-30 near 0 are exact 1s near 1) */
+    for (k = a; k <= b; k++) {
+        double m = 1e-9 * j, u = vc[k] - vc[k - 1], w = vc[k + 1] - vc[k];
+        ok = ok && ((u > m && w > m) || (u < -m && w < -m));
+        ok = ok && SEGREMIX_FABS(lo - vc[k]) > m && SEGREMIX_FABS(vc[k] - hi) > m &&
+             (lo - vc[k]) * (vc[k] - hi) > 0.0;
+    }
+    return ok ? segremix__max(dl, dh) / j : -1.0;
+}
+
+/* The fronts given back as steps: the run's fine layers get the step from the lower plateau
+   value to the upper one at the height that keeps the run's mass (the layer averages of an
+   exact shock), the two plateau layers their own value, flat. A run is taken only where
+   every other candidate run that overlaps it or its plateaus is longer or has less flat
+   plateaus, so the
+   choice does not depend on the direction of the scan (mirror-symmetric); bounded and monotone (plateau, step, plateau,
+   between the values of the plateaus); mass kept to round-off. Only where each coarse layer
+   is q whole fine layers; vb holds the linear remap, overwritten on the runs. */
+static void segremix__remap_fronts(int nc, const double *vc, int nz, double *vb)
+{
+    int q = nz / nc, a, n, k;
+    if (nc < 3 || q * nc != nz) return;
+    for (a = 1; a + 1 < nc; a++)
+        for (n = 1; n <= 2; n++) {
+            int b = a + n - 1, a2, n2, clash = 0;
+            double lo, hi, M = 0.0, th, sc = segremix__front(nc, vc, a, n);
+            if (sc < 0.0) continue;
+            for (a2 = a - 3; a2 <= b + 3 && !clash; a2++)
+                for (n2 = 1; n2 <= 2 && !clash; n2++) {
+                    int b2 = a2 + n2 - 1;
+                    double sc2;
+                    if (a2 == a && n2 == n) continue;
+                    sc2 = segremix__front(nc, vc, a2, n2);
+                    /* a run's layers must not be another's layers or plateaus: of two such
+                       runs the shorter is taken, of two as long the one with the flatter
+                       plateaus (neither within 1e-9) */
+                    clash = sc2 >= 0.0 && (n2 < n || (n2 == n && sc2 <= sc + 1e-9)) &&
+                            ((a <= b2 + 1 && a2 - 1 <= b) || (a2 <= b + 1 && a - 1 <= b2));
+                }
+            if (clash) continue;
+            lo = vc[a - 1];
+            hi = vc[b + 1];
+            for (k = a; k <= b; k++) M += vc[k];
+            th = (double)q * (M - (double)n * hi) / (lo - hi); /* fine layers of lo from a */
+            th = segremix__min((double)(q * n), segremix__max(0.0, th));
+            for (k = (a - 1) * q; k < a * q; k++) vb[k] = lo;
+            for (k = (b + 1) * q; k < (b + 2) * q; k++) vb[k] = hi;
+            for (k = a * q; k < (b + 1) * q; k++) {
+                double z = (double)(k - a * q), f = segremix__min(1.0, segremix__max(0.0, th - z));
+                vb[k] = f >= 1.0 ? lo : f <= 0.0 ? hi : hi + f * (lo - hi);
+            }
+        }
+}
+
 static void segremix__remap_linear(int nc, const double *vc, int nz, double *sl, double *vb)
 {
     double q = (double)nz / (double)nc;
@@ -2566,6 +2640,7 @@ static void segremix__advance(const segremix_params *p, int nz, double h, double
         segremix__remap(nz, ws.FA, X, pl.nc, h / (double)pl.nc, ws.XC);
         segremix__substeps(pl.order, pl.nc, pl.c, pl.r, pl.nsub, ws.XC, &ws);
         segremix__remap_linear(pl.nc, ws.XC, nz, ws.FB, X);
+        if (p->D <= 0.25 * p->S * (h / (double)nz)) segremix__remap_fronts(pl.nc, ws.XC, nz, X);
         segremix__bound(nz, X);
         st->regime = SEGREMIX_REGIME_COARSE;
         st->substeps = pl.nsub;

@@ -145,6 +145,10 @@
           back as a conservative limited linear reconstruction (monotonized-central slopes,
           second-order one-sided slopes in the two end layers, slopes scaled down where
           two edges would cross): bounded, no new extrema, monotone data stay monotone.
+          Where the remixing length is below a quarter layer (D <= S dz/4, D = 0 among
+          them), a front the coarse grid smeared (one or two coarse layers strictly between
+          two near-flat neighbours) comes back as the step of a shock between those two
+          values, at the height that keeps its mass, instead of a ramp over the layer.
           Averaging that reconstruction gives the coarse values back, so on aligned layers
           the coarse state survives from call to call and the error on the column is the
           coarse grid's own plus one O(dz_c^2) reconstruction (not O(dz_c) as a

@@ -8,7 +8,8 @@
    numbers S dt nz/h from 1 to 200, D = 0.1 and 0.05 (z0 = D/(S h) the paper's 0.1 and
    half of it), runs to t = 1 (one call of dt when dt > 1). The calls of the grid take all three paths of a capped
    call: explicit, the coarse grid with order-2 sub-steps, and order 2 falling back to
-   order-1 sub-steps; the test checks it does. tests/bench/capmap.c draws the map. */
+   order-1 sub-steps; the test checks it does. D = 0 on the two shock starts, one call of
+   dt = 1, 2, 4 (C up to 6400): (a) and (b) too. tests/bench/capmap.c draws the map. */
 #define SEGREMIX_IMPLEMENTATION
 #include "segremix.h"
 #include "test.h"
@@ -145,6 +146,44 @@ int main(int argc, char **argv)
     CHECK(seen_coarse1 > 0 && seen_coarse2 > 0 && seen_fallback > 0,
           "the grid takes every capped path: order 1 coarse %d, order 2 on its own coarser grid %d, order 2 as order-1 sub-steps %d",
           seen_coarse1, seen_coarse2, seen_fallback);
+    /* D = 0, the shock starts (homogeneous, reverse graded), one call of dt = 1, 2, 4
+       (C = 50 .. 6400, every regime of a capped call up to the equilibrium at S dt/h = 8):
+       (a) and (b) hold there too, now that a front the coarse grid smeared comes back as a
+       step (segremix__remap_fronts); the linear remap alone made it a ramp over the coarse
+       layer (nz 50 -> 100 at dt 1: 6.4e-4 -> 8.0e-3) */
+    {
+        static const double dt0[3] = {1.0, 2.0, 4.0};
+        outcome Z[2][3][NNZ][2];
+        int zb = 0, za = 0, zpairs = 0, zcoarse = 0;
+        double zworst = 0.0;
+        for (c = 0; c < 2; c++)
+            for (j = 0; j < 3; j++)
+                for (i = 0; i < NNZ; i++) {
+                    exact(c, 0.0, nzs[i], dt0[j], exT);
+                    for (o = 0; o < 2; o++) {
+                        Z[c][j][i][o] = run(o + 1, c, 0.0, nzs[i], dt0[j], exT, work);
+                        zcoarse += Z[c][j][i][o].regime == SEGREMIX_REGIME_COARSE;
+                    }
+                    if (Z[c][j][i][1].l1 > Z[c][j][i][0].l1 + 1e-13) {
+                        za++;
+                        CHECK(0, "(a) D 0, %s, nz %d, dt %g: order 2 %.3e worse than order 1 %.3e", names[c], nzs[i],
+                              dt0[j], Z[c][j][i][1].l1, Z[c][j][i][0].l1);
+                    }
+                    for (o = 0; o < 2 && i > 0; o++) {
+                        const outcome *e1 = &Z[c][j][i - 1][o], *e2 = &Z[c][j][i][o];
+                        zpairs++;
+                        if (e2->l1 / (e1->l1 + 1e-300) > zworst && e2->l1 > 1e-13) zworst = e2->l1 / (e1->l1 + 1e-300);
+                        if (e2->l1 > 2.0 * e1->l1 + 1e-13) {
+                            zb++;
+                            CHECK(0, "(b) D 0, %s, order %d, dt %g: nz %d -> %d: %.3e -> %.3e (regimes %d -> %d)", names[c],
+                                  o + 1, dt0[j], nzs[i - 1], nzs[i], e1->l1, e2->l1, e1->regime, e2->regime);
+                        }
+                    }
+                }
+        CHECK(za == 0 && zb == 0 && zcoarse > 0,
+              "D = 0 shocks, one call of dt 1, 2, 4: (a) and (b) on %d pairs (worst ratio %.3f), %d coarse calls", zpairs,
+              zworst, zcoarse);
+    }
     /* the issue's table, one row: nz 400, dt 0.1 (C 40) had order 2 at 1.21e-3 */
     CHECK(E[0][0][3][1][1].l1 < 1e-5 && E[0][0][3][1][1].l1 < 0.05 * E[0][0][3][1][0].l1,
           "issue 10 table, nz 400, dt 0.1: order 2 %.3e (was 1.21e-3), order 1 %.3e", E[0][0][3][1][1].l1,

@@ -2898,7 +2898,7 @@ static void segremix__steady_part(int n, const double *a, double dz, double kapp
         else P += a[k] * dz;
         if (a[k] > 0.0) flat = 0;
     }
-    if (P < 1e-15) flat = 1;
+    if (P < 1e-15 && !sharp) flat = 1; /* (a part of sharp layers only has P = 0: not flat) */
     if (pm <= 0.0 || pm >= 1.0 || flat) {
         double v = pm <= 0.0 ? 0.0 : pm >= 1.0 ? 1.0 : pm;
         for (k = 0; k < n; k++) phi[k] = v;
@@ -3070,7 +3070,12 @@ static void segremix__advance_var(const segremix_params *p, int nz, double h, do
            pay) and, on the coarse grid, the remap back of segremix_step (issue 10) */
         segremix__var_substeps(pl.order, n, pl.c, pl.r, pl.nsub, Y, &ws);
         if (n < nz) {
+            /* the fronts as segremix_step, where the largest D is below a quarter layer of
+               the smallest S (uniform faces: segremix_step's own test) */
+            double smin = p->S;
+            if (SF) for (smin = SF[1], k = 2; k < nz; k++) smin = segremix__min(smin, SF[k]);
             segremix__remap_linear(n, ws.XC, nz, ws.FB, X);
+            if (q.D <= 0.25 * smin * (h / (double)nz)) segremix__remap_fronts(n, ws.XC, nz, X);
             segremix__bound(nz, X);
         }
     } else { /* SEGREMIX__P_BOUND */

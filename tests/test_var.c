@@ -64,11 +64,14 @@ static void test_uniform(void)
         D[k] = 0.04;
         w[k] = 0.2 * sin(0.3 * k);
     }
+    int dd;
+    /* D = 0 too: its coarse calls bring fronts back as steps (segremix__remap_fronts) */
+    for (dd = 0; dd < 2; dd++)
     for (o = 1; o <= 2; o++)
         for (t = 0; t < 4; t++)
             for (i = 0; i < 2; i++)
                 for (uw = 0; uw < 2; uw++) {
-                    segremix_params p = segremix_params_default(1.3, 0.04);
+                    segremix_params p = segremix_params_default(1.3, dd ? 0.0 : 0.04);
                     double a[NZ], b[NZ], c[NZ], e;
                     segremix_stats st;
                     p.order = o;
@@ -78,14 +81,15 @@ static void test_uniform(void)
                         const double *ww = uw ? w : NULL;
                         double wdt = uw ? segremix__min(dts[t], 0.5) : dts[t];
                         segremix_step_ex(&p, NZ, 1.0, wdt, a, ww, work, segremix_work_size(NZ), &st);
+                        for (k = 0; k <= NZ; k++) D[k] = p.D;
                         segremix_step_var(&p, NZ, 1.0, wdt, b, ww, S, D, work);
                         segremix_step_var(&p, NZ, 1.0, wdt, c, ww, NULL, NULL, work);
                     }
                     e = maxdiff(a, b, NZ);
                     worst = segremix__max(worst, e);
                     if (memcmp(b, c, sizeof b) != 0) same = 0;
-                    CHECK(e < 1e-13, "order %d dt %g kappa %g w %d (regime %d): uniform faces - segremix_step = %.1e",
-                          o, dts[t], kap[i], uw, st.regime, e);
+                    CHECK(e < 1e-13, "D %g order %d dt %g kappa %g w %d (regime %d): uniform faces - segremix_step = %.1e",
+                          p.D, o, dts[t], kap[i], uw, st.regime, e);
                 }
     CHECK(same, "NULL faces = faces of p->S, p->D, bit for bit");
     free(work);

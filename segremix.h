@@ -1400,12 +1400,14 @@ static double segremix__front(int nc, const double *vc, int a, int n)
     j = SEGREMIX_FABS(hi - lo);
     dl = a - 1 == 0 ? 0.0 : SEGREMIX_FABS(vc[a - 2] - lo);
     dh = b + 1 == nc - 1 ? 0.0 : SEGREMIX_FABS(vc[b + 2] - hi);
-    ok = dl <= 0.05 * j && dh <= 0.05 * j;
-    /* strictly between by a margin (1e-9 of the jump), so that no decision rests on a
-       difference of round-off, which is not the same in a column and its mirror image
-       (tails of 1e-30 near 0 are exact 1s near 1) */
+    /* a jump of 1e-3 at least, and strictly between by a margin (1e-9 of the jump plus
+       1e-11), so that no decision rests on a difference of round-off, which is not the
+       same in a column and its mirror image (tails of 1e-30 near 0 are exact 1s near 1;
+       after many sub-steps the two differ by up to about 1e-12): a decision could flip
+       only where a difference lies within round-off of a threshold */
+    ok = j >= 1e-3 && dl <= 0.05 * j && dh <= 0.05 * j;
     for (k = a; k <= b; k++) {
-        double m = 1e-9 * j, u = vc[k] - vc[k - 1], w = vc[k + 1] - vc[k];
+        double m = 1e-9 * j + 1e-11, u = vc[k] - vc[k - 1], w = vc[k + 1] - vc[k];
         ok = ok && ((u > m && w > m) || (u < -m && w < -m));
         ok = ok && SEGREMIX_FABS(lo - vc[k]) > m && SEGREMIX_FABS(vc[k] - hi) > m &&
              (lo - vc[k]) * (vc[k] - hi) > 0.0;
@@ -4394,7 +4396,10 @@ SEGREMIX__PRECISE_END
                          flux) and segremix_step_var, segremix_profile_shear; the coarse
                          regime on whole-layer unions with a limited linear remap back;
                          segremix_mean_flux; precise floating-point mode in -ffast-math
-                         units. The workspace sizes grew (ask segremix_work_size).
+                         units; the end of a call vectorised, the lanes' solve and pivots
+                         across lanes; capped fronts at D = 0 come back as steps;
+                         segremix_step_var's D = 0 equilibrium is the sharp state. The
+                         workspace sizes grew (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for
                          bit equal to segremix_step); two-ended sweeps; cheaper steady state.

@@ -100,7 +100,8 @@ matrix:
 
 # ---- libFuzzer ----
 # fuzz_step: one column, every guarantee; fuzz_columns: segremix_step_columns against
-# segremix_step bit for bit (FUZZ_COLUMNS_SECONDS, default half of FUZZ_SECONDS).
+# segremix_step bit for bit (FUZZ_COLUMNS_SECONDS, default half of FUZZ_SECONDS); the two
+# run side by side (two cores), so the stage takes FUZZ_SECONDS.
 FUZZ_COLUMNS_SECONDS ?= $(shell echo $$(( $(FUZZ_SECONDS) / 2 )))
 $(BUILD)/fuzz/fuzz_step: tests/fuzz/fuzz_step.c $(HDR) tests/stab_common.h
 	@mkdir -p $(@D)
@@ -113,12 +114,13 @@ fuzz: $(BUILD)/fuzz/fuzz_step $(BUILD)/fuzz/fuzz_columns
 	@cp -n tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/ 2>/dev/null || true
 	@cp -n tests/fuzz/corpus_columns/* $(BUILD)/fuzz/corpus_columns/ 2>/dev/null || true
 	@p=0; f=0; \
+	$(BUILD)/fuzz/fuzz_columns -max_total_time=$(FUZZ_COLUMNS_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/columns- \
+	  $(BUILD)/fuzz/corpus_columns > $(BUILD)/fuzz/log_columns 2>&1 & cpid=$$!; \
 	$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
 	  $(BUILD)/fuzz/corpus > $(BUILD)/fuzz/log 2>&1; rc=$$?; \
 	  grep -E 'stat::number_of_executed_units|stat::average_exec_per_sec|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log | head -20; \
 	  if [ $$rc -eq 0 ]; then p=$$((p+1)); echo "  ok fuzz_step"; else tail -30 $(BUILD)/fuzz/log; f=$$((f+1)); echo "FAIL fuzz_step"; fi; \
-	$(BUILD)/fuzz/fuzz_columns -max_total_time=$(FUZZ_COLUMNS_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/columns- \
-	  $(BUILD)/fuzz/corpus_columns > $(BUILD)/fuzz/log_columns 2>&1; rc=$$?; \
+	wait $$cpid; rc=$$?; \
 	  grep -E 'stat::number_of_executed_units|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log_columns | head -20; \
 	  if [ $$rc -eq 0 ]; then p=$$((p+1)); echo "  ok fuzz_columns"; else tail -30 $(BUILD)/fuzz/log_columns; f=$$((f+1)); echo "FAIL fuzz_columns"; fi; \
 	  echo "fuzz: $$p passed, $$f failed"; [ $$f -eq 0 ]

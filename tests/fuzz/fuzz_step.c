@@ -326,6 +326,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
            it is not mirror-symmetric: up to twice the excess more */
         double e = stab_sym_err(phi, flip, nz),
                tol = per * (double)(st.substeps + 2) * STAB_EPS + 32.0 * nz * STAB_EPS + 2.0 * (double)excess;
+        /* a capped call whose remixing length is below a quarter layer may bring a front
+           back as a step (segremix__remap_fronts): the mass of a run of up to two coarse
+           layers, 2 m fine layers, then lands in the one fine layer the step cuts, so that
+           layer carries up to 2 m times the coarse grid's own defect (the L1 defect is
+           unchanged) */
+        if (st.regime == SEGREMIX_REGIME_COARSE && p.D <= 0.25 * p.S * (h / (double)nz))
+            tol *= 2.0 * (double)st.coarsen;
         if (e > tol) FZ_FAIL("symmetry defect %.3g > %.3g (regime %d, %d sub-steps)", e, tol, st.regime, st.substeps);
     }
     return 0;

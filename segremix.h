@@ -1419,10 +1419,10 @@ static double segremix__front(int nc, const double *vc, int a, int n)
    value to the upper one at the height that keeps the run's mass (the layer averages of an
    exact shock), the two plateau layers their own value, flat. A run is taken only where
    every other candidate run that overlaps it or its plateaus is longer or has less flat
-   plateaus, so the
-   choice does not depend on the direction of the scan (mirror-symmetric); bounded and monotone (plateau, step, plateau,
-   between the values of the plateaus); mass kept to round-off. Only where each coarse layer
-   is q whole fine layers; vb holds the linear remap, overwritten on the runs. */
+   plateaus, so the choice does not depend on the direction of the scan (mirror-symmetric);
+   bounded and monotone (plateau, step, plateau, between the values of the plateaus); mass
+   kept to round-off. Only where each coarse layer is q whole fine layers; vb holds the
+   linear remap, overwritten on the runs. */
 static void segremix__remap_fronts(int nc, const double *vc, int nz, double *vb)
 {
     int q = nz / nc, a, n, k;

@@ -1821,75 +1821,16 @@ SEGREMIX__INLINE void segremix__k_update(const int W, int nz, double *SEGREMIX__
    divides are independent (no chain of them), and once t^k < 1e-17, inv[k] = lam.
    Beyond r = 2 the recurrence, which stops at its fixed point in floating point (the
    rest are copies, the bits the recurrence would give). inv[0] is 1 over the pivot of
-   the middle face. Written for one lane at stride s (the lanes may differ in r). */
-static void segremix__pivots(int nz, double r, double *inv, ptrdiff_t s)
-{
-    int k, m = nz / 2, P = nz - 1 - m;
-    double id = 1.0 / r, d = 2.0 + id, lo, hi;
-    if (P >= 1) inv[s] = 1.0 / d;
-    if (id >= 0.5) {
-        /* the powers t^k in four independent chains (k mod 4), so that neither the
-           multiplies nor the divides wait on each other */
-        double lam = 2.0 / (d + SEGREMIX_SQRT(id * (4.0 + id))), t = lam * lam;
-        double t2 = t * t, t4 = t2 * t2, pw[4];
-        int j;
-        pw[0] = t2; pw[1] = t2 * t; pw[2] = t4; pw[3] = t4 * t;
-        for (k = 2; k <= P; k += 4) {
-            if (pw[0] * t < 1e-6) break;
-            for (j = 0; j < 4 && k + j <= P; j++)
-                inv[(k + j) * s] = lam * (1.0 - pw[j]) / (1.0 - pw[j] * t);
-            for (j = 0; j < 4; j++) pw[j] *= t4;
-        }
-        /* then 1/(1 - x) = 1 + x (1 + x) to below half an ulp (x = t^(k+1) < 1e-6,
-           the rest x^3 < 1e-18): no divide */
-        for (; k <= P; k += 4) {
-            if (pw[0] < 1e-17) break; /* t^k below 1e-17: lam to the last bit */
-            for (j = 0; j < 4 && k + j <= P; j++) {
-                double x = pw[j] * t;
-                inv[(k + j) * s] = lam * (1.0 - pw[j]) * (1.0 + x * (1.0 + x));
-            }
-            for (j = 0; j < 4; j++) pw[j] *= t4;
-        }
-        for (; k <= P; k++) inv[k * s] = lam;
-    } else {
-        for (k = 2; k <= P; k++) {
-            inv[k * s] = 1.0 / (d - inv[(k - 1) * s]);
-            if (inv[k * s] == inv[(k - 1) * s]) {
-                for (k++; k <= P; k++) inv[k * s] = inv[(k - 1) * s];
-                break;
-            }
-        }
-    }
-    lo = m > 1 ? inv[(m - 1) * s] : 0.0;
-    hi = P >= 1 ? inv[P * s] : 0.0;
-    inv[0] = 1.0 / ((d - lo) - hi);
-    {
-        /* the products of the pivots over the blocks of the solve (below): PP for the
-           elimination, faces 2.. upward in fours, MM for the substitution, faces m-1..
-           downward in fours; at stride s after the nz pivots of every lane */
-        double *PP = inv + (ptrdiff_t)nz * s, *MM = PP + (ptrdiff_t)nz * s;
-        int T = m - 1, i, j;
-        /* (the running product in a register: through memory each factor would wait
-           for the store before it) */
-        for (i = 2; i + 3 <= T; i += 4) {
-            double q = inv[(i - 1) * s];
-            PP[i * s] = q;
-            for (j = 1; j < 4; j++) PP[(i + j) * s] = q = inv[(i + j - 1) * s] * q;
-        }
-        for (i = T; i - 3 >= 1; i -= 4) {
-            double q = inv[i * s];
-            MM[i * s] = q;
-            for (j = 1; j < 4; j++) MM[(i - j) * s] = q = inv[(i - j) * s] * q;
-        }
-    }
-}
-
+   the middle face. Then the products of the pivots over the blocks of the solve (below):
+   PP for the elimination, faces 2.. upward in fours, MM for the substitution, faces
+   m-1.. downward in fours, after the nz pivots. segremix__k_pivots (W lanes, lane-major,
+   each lane its own r) is the only source; segremix__pivots is its W = 1 instance. */
 /* The pivots of W lanes at once (R: the r of each lane; INV lane-major, as the solve
-   reads it), with the very operations of segremix__pivots on every lane, so the bits are
-   those of W calls of it: the closed form's steps are chosen per lane and block as there
-   (its last form gives lam exactly once t^k < 1e-17, so lanes that got there early may go
-   on), and the recurrence reproduces its fixed point (so going on past it is the copy).
-   Lanes on different forms go one by one. */
+   reads it). The closed form's steps are chosen per lane and block, and its last form gives
+   lam exactly once t^k < 1e-17, so lanes that got there early may go on; the recurrence
+   reproduces its fixed point, so going on past it is the copy: every lane gets the bits of
+   W = 1. Where lanes are on both forms, the recurrence runs first for all of them and the
+   closed form then overwrites its own lanes. */
 SEGREMIX__INLINE void segremix__k_pivots(const int W, int nz, const double *R, double *INV)
 {
     const size_t w = (size_t)W;
@@ -1897,44 +1838,17 @@ SEGREMIX__INLINE void segremix__k_pivots(const int W, int nz, const double *R, d
     double id[SEGREMIX__MAXW], d[SEGREMIX__MAXW], lam[SEGREMIX__MAXW], t[SEGREMIX__MAXW];
     double t4[SEGREMIX__MAXW], pw[4][SEGREMIX__MAXW];
     double *SEGREMIX__RESTRICT PP = INV + (size_t)nz * w, *SEGREMIX__RESTRICT MM = PP + (size_t)nz * w;
+    int closed[SEGREMIX__MAXW];
 #define SEGREMIX__A(A, k) (A)[(size_t)(k) * w + (size_t)l]
     for (l = 0; l < W; l++) {
         id[l] = 1.0 / R[l];
         d[l] = 2.0 + id[l];
-        nclosed += id[l] >= 0.5;
-    }
-    if (nclosed != 0 && nclosed != W) {
-        for (l = 0; l < W; l++) segremix__pivots(nz, R[l], INV + l, W);
-        return;
+        closed[l] = id[l] >= 0.5;
+        nclosed += closed[l];
     }
     if (P >= 1)
         for (l = 0; l < W; l++) SEGREMIX__A(INV, 1) = 1.0 / d[l];
-    if (nclosed) {
-        for (l = 0; l < W; l++) {
-            double t2;
-            lam[l] = 2.0 / (d[l] + SEGREMIX_SQRT(id[l] * (4.0 + id[l])));
-            t[l] = lam[l] * lam[l];
-            t2 = t[l] * t[l];
-            t4[l] = t2 * t2;
-            pw[0][l] = t2; pw[1][l] = t2 * t[l]; pw[2][l] = t4[l]; pw[3][l] = t4[l] * t[l];
-        }
-        for (k = 2; k <= P; k += 4) {
-            int more = 0;
-            for (l = 0; l < W; l++) more |= pw[0][l] >= 1e-17;
-            if (!more) break;
-            for (j = 0; j < 4 && k + j <= P; j++)
-                for (l = 0; l < W; l++) {
-                    double q = pw[j][l], x = q * t[l];
-                    double a = lam[l] * (1.0 - q) / (1.0 - x);
-                    double b = lam[l] * (1.0 - q) * (1.0 + x * (1.0 + x));
-                    SEGREMIX__A(INV, k + j) = pw[0][l] * t[l] < 1e-6 ? b : a;
-                }
-            for (j = 0; j < 4; j++)
-                for (l = 0; l < W; l++) pw[j][l] *= t4[l];
-        }
-        for (; k <= P; k++)
-            for (l = 0; l < W; l++) SEGREMIX__A(INV, k) = lam[l];
-    } else {
+    if (nclosed < W) /* the recurrence (r > 2) */
         for (k = 2; k <= P; k++) {
             int moved = 0;
             for (l = 0; l < W; l++) {
@@ -1947,6 +1861,34 @@ SEGREMIX__INLINE void segremix__k_pivots(const int W, int nz, const double *R, d
                 break;
             }
         }
+    if (nclosed) { /* the closed form (r <= 2), on its own lanes */
+        for (l = 0; l < W; l++) {
+            double t2;
+            lam[l] = 2.0 / (d[l] + SEGREMIX_SQRT(id[l] * (4.0 + id[l])));
+            t[l] = lam[l] * lam[l];
+            t2 = t[l] * t[l];
+            t4[l] = t2 * t2;
+            pw[0][l] = t2; pw[1][l] = t2 * t[l]; pw[2][l] = t4[l]; pw[3][l] = t4[l] * t[l];
+        }
+        for (k = 2; k <= P; k += 4) {
+            int more = 0;
+            for (l = 0; l < W; l++) more |= closed[l] & (pw[0][l] >= 1e-17);
+            if (!more) break;
+            for (j = 0; j < 4 && k + j <= P; j++)
+                for (l = 0; l < W; l++) {
+                    double q = pw[j][l], x = q * t[l];
+                    /* the divide while t^(k+1) >= 1e-6 (per block, pw[0]), then
+                       1/(1 - x) = 1 + x (1 + x) to below half an ulp (x^3 < 1e-18) */
+                    double a = lam[l] * (1.0 - q) / (1.0 - x);
+                    double b = lam[l] * (1.0 - q) * (1.0 + x * (1.0 + x));
+                    double v = pw[0][l] * t[l] < 1e-6 ? b : a;
+                    SEGREMIX__A(INV, k + j) = closed[l] ? v : SEGREMIX__A(INV, k + j);
+                }
+            for (j = 0; j < 4; j++)
+                for (l = 0; l < W; l++) pw[j][l] *= t4[l];
+        }
+        for (; k <= P; k++)
+            for (l = 0; l < W; l++) SEGREMIX__A(INV, k) = closed[l] ? lam[l] : SEGREMIX__A(INV, k);
     }
     for (l = 0; l < W; l++) {
         double lo = m > 1 ? SEGREMIX__A(INV, m - 1) : 0.0, hi = P >= 1 ? SEGREMIX__A(INV, P) : 0.0;
@@ -1965,6 +1907,11 @@ SEGREMIX__INLINE void segremix__k_pivots(const int W, int nz, const double *R, d
             for (j = 1; j < 4; j++) SEGREMIX__A(MM, i - j) = q = SEGREMIX__A(INV, i - j) * q;
         }
 #undef SEGREMIX__A
+}
+
+static void segremix__pivots(int nz, double r, double *inv)
+{
+    segremix__k_pivots(1, nz, &r, inv);
 }
 
 /* Solve the system above for the right-hand side of X, W lanes at once; Q[k] = -q_k
@@ -2570,7 +2517,7 @@ static void segremix__order1(int n, double c, double r, int nsub, double *X,
     int j;
     for (j = 0; j < SEGREMIX__B; j++) CB[j] = c;
     segremix__k_start(1, n, X, w->G, w->Q, w->ERR);
-    if (r > 0.0) segremix__pivots(n, r, w->INV, 1);
+    if (r > 0.0) segremix__pivots(n, r, w->INV);
     segremix__sub_for(1)(n, nsub, CB, w->kap, w->ps, c > 0.0, r > 0.0, X, w->G, w->Q, w->INV,
                          w->ERR, 0, 1);
 }
@@ -2779,7 +2726,7 @@ static void segremix__o2_pivots(int nz, double r, double s, double *inv, const s
 #endif
     (void)s;
     (void)w;
-    segremix__pivots(nz, r, inv, 1);
+    segremix__pivots(nz, r, inv);
 }
 
 /* One sub-step of the IMEX Runge-Kutta scheme ARS(2,2,2) (Ascher, Ruuth & Spiteri 1997):
@@ -4326,15 +4273,7 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
             }
             segremix__k_start(SEGREMIX__W, nz, X, G, Q, ERR);
             if (p->D > 0.0 && !(have_piv && memcmp(RP, r8, sizeof r8) == 0)) {
-                int same = 1;
-                for (i = 1; i < SEGREMIX__W; i++) same &= r8[i] == r8[0];
-                if (same) { /* one lane's pivots, copied */
-                    segremix__pivots(nz, r8[0], INV, SEGREMIX__W);
-                    for (k = 0; k < 3 * nz; k++)
-                        for (i = 1; i < SEGREMIX__W; i++)
-                            INV[(size_t)k * SEGREMIX__W + (size_t)i] = INV[(size_t)k * SEGREMIX__W];
-                } else
-                    segremix__piv_for()(nz, r8, INV);
+                segremix__piv_for()(nz, r8, INV);
                 memcpy(RP, r8, sizeof r8);
                 have_piv = 1;
             }

@@ -43,7 +43,7 @@ static double piece(int what, int nz, const segremix_params *p, double *phi, voi
             case P_PLAN: segremix__plan_call(p, nz, 1.0 + 1e-12 * (n & 1), 1e-3, &q); sink = q.c; break;
             case P_TAKEIN: segremix__take_in(nz, ws->X, 1); break;
             case P_START: segremix__k_start(1, nz, ws->X, ws->G, ws->Q, ws->ERR); break;
-            case P_PIVOTS: segremix__pivots(nz, pl->r * (1.0 + 1e-9 * (n & 1)), ws->INV, 1); break;
+            case P_PIVOTS: segremix__pivots(nz, pl->r * (1.0 + 1e-9 * (n & 1)), ws->INV); break;
             case P_FLUX: segremix__k_flux(1, nz, CB, 0.0, 0.5, ws->X, ws->G); break;
             case P_UPDATE: segremix__k_update(1, nz, ws->X, ws->Q, ws->ERR); break;
             case P_SOLVE: segremix__k_solve(1, nz, ws->INV, ws->X, ws->Q); break;
@@ -78,11 +78,11 @@ int main(void)
             segremix__plan_call(&p, nz, 1.0, 1e-3, &pl);
             for (k = 0; k < nz; k++) phi[k] = ws.X[k] = 0.5 + 0.4 * sin(6.0 * (k + 0.5) / nz);
             segremix__k_start(1, nz, ws.X, ws.G, ws.Q, ws.ERR);
-            segremix__pivots(nz, pl.r, ws.INV, 1);
+            segremix__pivots(nz, pl.r, ws.INV);
             for (i = 0; i < NP; i++) {
                 if (i == P_STEP) segremix__ws_init(nz, (double *)work, &ws); /* the step owns work */
                 t[a][i] = piece(i, nz, &p, phi, work, &ws, &pl);
-                if (i == P_PIVOTS) segremix__pivots(nz, pl.r, ws.INV, 1);
+                if (i == P_PIVOTS) segremix__pivots(nz, pl.r, ws.INV);
             }
             free(phi);
             free(work);

@@ -874,6 +874,7 @@ SEGREMIX__PRECISE_BEGIN
 #endif
 #ifndef SEGREMIX_SQRT
 #define SEGREMIX_SQRT(x) sqrt(x)
+#define SEGREMIX__SQRT_LIBM 1 /* the library's own: segremix__mf_bag12 may use sqrtpd */
 #endif
 #ifndef SEGREMIX_FABS
 #define SEGREMIX_FABS(x) fabs(x)
@@ -4010,6 +4011,34 @@ static double segremix__mf_G(int kind, double alpha, double z)
     return z;
 }
 
+/* gv[k] = u/ubar of BAGNOLD at 12 depths below the surface y[k] >= 0, (5/3)(1 - y^{3/2}):
+   two square roots an instruction where GCC or Clang targets SSE2 and SEGREMIX_SQRT is
+   libm's (the same bits: a square root is correctly rounded either way; without
+   -fno-math-errno neither compiler vectorises sqrt). Measured (make bench-meanflux,
+   kappa = 0, z0 0.03..1): 306 -> 274 ns a call. */
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && defined(SEGREMIX__SQRT_LIBM)
+#define SEGREMIX__SQRTPD 1
+typedef double segremix__v2d __attribute__((vector_size(16)));
+#endif
+static void segremix__mf_bag12(const double *y, double *gv)
+{
+    int k;
+#ifdef SEGREMIX__SQRTPD
+    for (k = 0; k < 12; k += 2) {
+        segremix__v2d a, b;
+        memcpy(&a, y + k, sizeof a);
+        b = __builtin_ia32_sqrtpd(a);
+        b = a * b;
+        a[0] = (5.0 / 3.0) * (1.0 - b[0]);
+        a[1] = (5.0 / 3.0) * (1.0 - b[1]);
+        memcpy(gv + k, &a, sizeof a);
+    }
+#else
+    for (k = 0; k < 12; k++) gv[k] = (5.0 / 3.0) * (1.0 - y[k] * SEGREMIX_SQRT(y[k]));
+#endif
+}
+
 /* One side of the split: zeta = zs + dir o, o in [0, len], x = xs + o/z0 (xs >= -1/2),
    emxs = e^{-xs}. Adds int g sigma(x) do to s[0], int g w~ do to s[1], int w~ do to s[2],
    w~ = e^{xs} sigma(x)(1 - sigma(x)) = r / (1 + e^-x)^2 with r = e^{-(x - xs)}.
@@ -4042,10 +4071,9 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
             if (kind == SEGREMIX_PROFILE_LINEAR) {
                 for (k = 0; k < 12; k++) gv[k] = g0 + g1 * o[k];
             } else {
-                for (k = 0; k < 12; k++) {
-                    double y = segremix__max(0.0, (1.0 - zs) - dir * o[k]);
-                    gv[k] = (5.0 / 3.0) * (1.0 - y * SEGREMIX_SQRT(y));
-                }
+                double y[12];
+                for (k = 0; k < 12; k++) y[k] = segremix__max(0.0, (1.0 - zs) - dir * o[k]);
+                segremix__mf_bag12(y, gv);
             }
         } else {
             /* y = distance below the surface = l sy, dy = l sw ds, y^{3/2} = l^{3/2} s32 */
@@ -4141,11 +4169,12 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
     if (map > 0) {
         /* above, the panel ending at the surface: sg = t_e - t = l sy; the argument of the
            log1p is that of y = 1 - zeta = z0 [G(x) - G(x_t)], from the surface */
+        double eml = SEGREMIX_EXP(-len);
         for (k = 0; k < 12; k++) {
             double sg = l * segremix__mf_sy[k], e1 = SEGREMIX_EXPM1(sg), E = ett * (1.0 + e1);
             double d1 = 1.0 + omk * E, d2 = 1.0 + E, inv = 1.0 / (d1 * d2);
             wt[k] = l * segremix__mf_sw[k];
-            r[k] = SEGREMIX_EXP(sg - len);
+            r[k] = eml * (1.0 + e1); /* e^{sg - len} */
             tau[k] = sg;
             fw[k] = E * d2 * inv;
             iq[k] = d1 * inv;
@@ -4233,10 +4262,9 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
     } else {
         /* y = 1 - zeta: o itself from the surface, else (1 - zs) -+ o */
         double y0 = map > 0 || (!up && zs >= 1.0) ? 0.0 : 1.0 - zs, sg = map > 0 || !up ? 1.0 : -1.0;
-        for (k = 0; k < 12; k++) {
-            double y = segremix__max(0.0, y0 + sg * o[k]);
-            gv[k] = (5.0 / 3.0) * (1.0 - y * SEGREMIX_SQRT(y));
-        }
+        double y[12];
+        for (k = 0; k < 12; k++) y[k] = segremix__max(0.0, y0 + sg * o[k]);
+        segremix__mf_bag12(y, gv);
     }
     for (k = 0; k < 12; k++) {
         double ww = wt[k] * r[k] * iq[k] * iq[k];

@@ -4204,20 +4204,38 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
                 r[k] = c * q->ex[12 * j + k];
                 em[k] = tau[k] < 0.6931471805599453 ? -SEGREMIX_EXPM1(-tau[k]) : 1.0 - r[k];
             }
-        } else {
-            if (map == 0) {
-                /* symmetric nodes: e^{-l x_{11-k}} = e^{-l} / e^{-l x_k} */
-                double ea = SEGREMIX_EXP(-ra), eL = SEGREMIX_EXP(-l);
-                for (k = 0; k < 6; k++) {
-                    double e = SEGREMIX_EXP(-l * segremix__mf_x[k]);
-                    r[k] = ea * e;
-                    r[11 - k] = ea * (eL / e);
-                }
-            } else
-                for (k = 0; k < 12; k++) r[k] = SEGREMIX_EXP(-tau[k]);
+        } else if (map == 0 && ra == 0.0 && l <= 0.6931471805599453) {
+            /* a short panel from the side's start (a column that is a sliver of t): seven
+               expm1 instead of twenty calls. With the symmetric nodes tau_{11-k} = l - tau_k,
+               1 - e^-(l - tau) = (em(l) - em(tau))/(1 - em(tau)), the difference at least
+               em(l)/2 (tau_k <= l/2), and r = 1 - em >= 1/2 rounds once */
+            double eml = -SEGREMIX_EXPM1(-l);
+            for (k = 0; k < 6; k++) {
+                em[k] = -SEGREMIX_EXPM1(-tau[k]);
+                r[k] = 1.0 - em[k];
+                em[11 - k] = (eml - em[k]) / r[k];
+                r[11 - k] = 1.0 - em[11 - k];
+            }
+        } else if (map == 0) {
+            /* symmetric nodes: e^{-l x_{11-k}} = e^{-l} / e^{-l x_k} */
+            double ea = SEGREMIX_EXP(-ra), eL = SEGREMIX_EXP(-l);
+            for (k = 0; k < 6; k++) {
+                double e = SEGREMIX_EXP(-l * segremix__mf_x[k]);
+                r[k] = ea * e;
+                r[11 - k] = ea * (eL / e);
+            }
             for (k = 0; k < 12; k++)
                 em[k] = tau[k] < 0.6931471805599453 ? -SEGREMIX_EXPM1(-tau[k]) : 1.0 - r[k];
-        }
+        } else
+            /* below, from the surface: one call a node (r = 1 - em >= 1/2 rounds once) */
+            for (k = 0; k < 12; k++)
+                if (tau[k] < 0.6931471805599453) {
+                    em[k] = -SEGREMIX_EXPM1(-tau[k]);
+                    r[k] = 1.0 - em[k];
+                } else {
+                    r[k] = SEGREMIX_EXP(-tau[k]);
+                    em[k] = 1.0 - r[k];
+                }
         /* one division a node: above 1/((1 + omk E)(1 + E)), below 1/((E + omk)(1 + E) r) */
         if (up) {
             double ce = omk * emxs;

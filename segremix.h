@@ -3968,6 +3968,7 @@ static const double segremix__mf_ex4[48] = {
     2.0221593385108869e-10, 1.7874144030774385e-11, 1.4603659146829737e-12, 1.2908374824656043e-13,
     1.437652764573224e-14, 2.3157871537641084e-15, 6.0507904971902129e-16, 2.78920091785006e-16,
 };
+#define SEGREMIX__MF_ZCF 1.0 /* LINEAR with kappa: the closed form up to this z0 */
 #define SEGREMIX__MF_Z0_UNIFORM 1e17 /* above: uniform (F = phibar) */
 #define SEGREMIX__MF_Z0_SHARP 1e-200  /* below: sharp */
 static const double segremix__mf_ex5[60] = {
@@ -4365,6 +4366,79 @@ static double segremix__li2(double x)
            u2 * 4.5189800296199182e-16))))))));
 }
 
+/* LINEAR with kappa in closed form, wherever the layer lies: F = alpha phibar + 2 (1 - alpha) M1,
+   M1 = int zeta phi dzeta. With zeta = z0 (G_b - G(x)), phi dzeta = z0 H'(x) dx,
+   G' = 1 + kappa H' and int H dx = -Li2(-omk e^x)/omk, by parts
+       M1 = -z0 H_t + z0^2 [Li2(-e^L_t) - Li2(-e^L_b)]/omk + kappa z0 phibar (H_b + H_t)/2,
+   L = x - t* (omk e^x = e^L, H = softplus(L)/omk, H_b - H_t = phibar/z0), and with
+   f(phi) dzeta = z0 sigma'(x) dx, int zeta f dzeta = z0 (phibar - phi_t):
+       dF = alpha + 2 (1 - alpha) (phibar - phi_t)/(phi_b - phi_t).
+   Where L > 0 the terms grow like L/omk and L^2: their parts polynomial in L are summed
+   by hand (L_b - L_t = (1 - kappa phibar)/z0), P below, and M1 = P + R with R made of
+   softplus(-|L|) and Li2(-e^-|L|) only. What is left can still cancel where omk is small
+   and the column rich in fines: the terms' size T bounds the rounding (a few T eps), and
+   above T = 64 the call returns 0 for the panels to take it (as where dF would cancel). */
+/* softplus(-|L|) and the Li2 part of Li2(-e^L) (Li2(-e^-|L|), negated for L > 0); past
+   |L| = 36 both are +-e^-|L| to 1e-32 relative, and 0 past 745 (no call to exp there) */
+static void segremix__mf_ltail(double L, double *sp, double *li)
+{
+    double A = SEGREMIX_FABS(L), e = A > 745.0 ? 0.0 : SEGREMIX_EXP(-A);
+    if (A > 36.0) {
+        *sp = e;
+        *li = L <= 0.0 ? -e : e;
+        return;
+    }
+    *sp = SEGREMIX_LOG1P(e);
+    *li = L <= 0.0 ? segremix__li2(-e) : -segremix__li2(-e);
+}
+
+/* 1/(1 + e^-x), without exp where it is 1 (x > 37) or below the smallest double */
+static double segremix__sigmoid(double x)
+{
+    if (x > 37.0) return 1.0;
+    if (x < -745.0) return 0.0;
+    return 1.0 / (1.0 + SEGREMIX_EXP(-x));
+}
+
+static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
+                                 double xt, double tstar, double *F, double *dF)
+{
+    double omk = 1.0 - kappa, Lb = xb - tstar, Lt = xt - tstar, P, R, T, zk = z0 / omk;
+    double sb, st, lb, lt, r1, r2, r3;
+    double sgn, ref, pb, pt;
+    segremix__mf_ltail(Lb, &sb, &lb);
+    segremix__mf_ltail(Lt, &st, &lt);
+    r1 = zk * st;
+    r2 = z0 * zk * (lt - lb);
+    r3 = 0.5 * kappa * phibar * zk * (sb + st);
+    if (Lt > 0.0)
+        P = 0.5 + 0.5 * kappa * (1.0 - phibar) / omk;
+    else if (Lb > 0.0)
+        P = z0 * zk * 1.6449340668482264 + 0.5 * (z0 * Lb) * (zk * Lb) + 0.5 * kappa * phibar * zk * Lb;
+    else
+        P = 0.0;
+    R = r2 + r3 - r1;
+    T = segremix__max(segremix__max(SEGREMIX_FABS(r1), SEGREMIX_FABS(r2)), segremix__max(r3, P));
+    if (!(T <= 64.0)) return 0;
+    /* phi_b, phi_t as 1 - sigma(-x) where phibar > 1/2 (1 - phibar exact there) */
+    sgn = phibar <= 0.5 ? 1.0 : -1.0;
+    ref = phibar <= 0.5 ? phibar : 1.0 - phibar;
+    pb = segremix__sigmoid(sgn * xb);
+    pt = segremix__sigmoid(sgn * xt);
+    /* dF's differences cancel where the column is nearly uniform: with x's own rounding
+       (eps |x|, which moves p = sigma(x) by p (1 - p) eps |x|), the panels take the call
+       where either difference would be known to less than 1e-12 */
+    {
+        double ut = pt + pt * (1.0 - pt) * (1.0 + SEGREMIX_FABS(xt));
+        double en = 2.3e-16 * (ref + ut);
+        double ed = 2.3e-16 * (pb + pb * (1.0 - pb) * (1.0 + SEGREMIX_FABS(xb)) + ut);
+        if (!(en <= 1e-12 * SEGREMIX_FABS(ref - pt) && ed <= 1e-12 * SEGREMIX_FABS(pb - pt))) return 0;
+    }
+    *F = alpha * phibar + 2.0 * (1.0 - alpha) * (P + R);
+    *dF = alpha + 2.0 * (1.0 - alpha) * (sgn * (ref - pt)) / (sgn * (pb - pt));
+    return 1;
+}
+
 /* F and dF for 0 < kappa < 1, 0 < phibar < 1, z0 in [SHARP, UNIFORM), a = phibar/z0 >= 1e-300 */
 static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, double phibar,
                                double *F, double *dF)
@@ -4390,6 +4464,9 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
     xb = (lA - lB) + tstar; /* lA - lB = x_b - t* = ln(omk e^{x_b}) */
     dl = (1.0 - kappa * phibar) / z0; /* x_b - x_t */
     xt = xb - dl;
+    if (kind == SEGREMIX_PROFILE_LINEAR && z0 <= SEGREMIX__MF_ZCF &&
+        segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF))
+        return;
     if (xb <= 0.0) {
         /* all of the column above the centre */
         segremix__mfk_side(&q, 1, -xb, dl, 0.0, 1, tstar, s1);
@@ -4407,26 +4484,6 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
         double zc = xb < 1.0 ? z0 * (xb + q.kr * SEGREMIX_LOG1P(omk * SEGREMIX_EXPM1(xb) / (2.0 - kappa)))
                              : z0 * (xb + q.kr * (segremix__softplus(lA - lB) - SEGREMIX_LOG1P(omk)));
         zc = segremix__min(1.0, segremix__max(0.0, zc));
-        if (kind == SEGREMIX_PROFILE_LINEAR && dl - xb >= 28.0 && xb >= tstar + 28.0) {
-            /* the layer inside the column, both tails below e^-28 (as for kappa = 0's
-               Sommerfeld branch; the column is then at least 56 z0 deep, and the tails cut off
-               cost F less than 2 z0 e^-28 < 3e-14, dF less than e^-28 relative):
-               g = g(zc) + g1 (zeta - zc) is integrated exactly against the
-               infinite layer, F = G(zc) + g(zc) z0 mu0 + g1 z0^2 mu1, dF = g(zc) + g1 z0 mu0, with
-                 mu0 = int_above phi - int_below (1 - phi) (per z0) = kr L0 - t*,
-                 mu1 = int_above (zeta - zc) phi + int_below (zc - zeta)(1 - phi) (per z0^2)
-                     = pi^2/6 + t*^2/2 + kr [Li2(1/(2 - kappa)) - Li2(-omk)] + kappa L0^2/(2 omk^2),
-               L0 = ln(2 - kappa) (the first moment of the logistic weight of dF is also -z0 mu0:
-               <zeta - zc>_w = -z0 (t* - kr L0)). kappa = 0: mu0 = 0, mu1 = pi^2/6. */
-            double L0 = SEGREMIX_LOG1P(omk), mu0 = q.kr * L0 - tstar, g1 = 2.0 * (1.0 - alpha);
-            double mu1 = 1.6449340668482264 + 0.5 * tstar * tstar +
-                         q.kr * (segremix__li2(1.0 / (2.0 - kappa)) - segremix__li2(-omk)) +
-                         kappa * L0 * L0 / (2.0 * omk * omk);
-            double gc = segremix__mf_g(kind, alpha, zc);
-            *F = segremix__mf_G(kind, alpha, zc) + gc * z0 * mu0 + g1 * z0 * z0 * mu1;
-            *dF = gc + g1 * z0 * mu0;
-            return;
-        }
         segremix__mfk_side(&q, 1, 0.0, dl - xb, zc, 1, tstar, s1);
         segremix__mfk_side(&q, 0, 0.0, xb, zc, 0, tstar, s2);
         f = segremix__mf_G(kind, alpha, zc) + z0 * (s1[0] - s2[0]);

@@ -458,32 +458,23 @@ static void test_kappa_reference(int full)
                        kap, names[k], ef, wf_z, wf_p, ed, wd_z, wd_p);
         }
     {
-        /* LINEAR's closed form (the layer 28 inside both ends in x: -x_t >= 28 and x_b >= t* + 28)
-           against the reference on both sides of its edges, located by bisection on phibar with
-           x_b = ln(expm1(omk a)/(omk (1 - e^-b))), x_b - x_t = (1 - kappa phibar)/z0 */
-        const double ez[] = {1e-3, 4e-3, 0.01};
-        int e, side, sgn;
-        for (q = 1; q < NKAP; q++)
-            for (e = 0; e < 3; e++)
-                for (side = 0; side < 2; side++) {
-                    double kap = kappas[q], z0 = ez[e], omk = 1.0 - kap, ts = -log1p(-kap), lo = 0.0, hi = 1.0;
-                    for (i = 0; i < 200; i++) {
-                        double ph = 0.5 * (lo + hi), a = ph / z0, b = (1.0 - ph) / z0;
-                        double xb = log(expm1(omk * a) / (omk * -expm1(-b))), up = (1.0 - kap * ph) / z0 - xb;
-                        /* side 0: x_b - t* - 28 (increasing in phibar); side 1: -(up - 28) */
-                        double v = side == 0 ? xb - ts - 28.0 : 28.0 - up;
-                        if (v < 0.0) lo = ph; else hi = ph;
-                    }
-                    if (!(lo > 1e-6 && lo < 1.0 - 1e-6)) continue;
-                    for (sgn = -1; sgn <= 1; sgn += 2) {
-                        double ph = lo * (1.0 + 1e-9 * (double)sgn), F = -1.0, dF = -1.0;
-                        ld Fr, dFr, me;
-                        callk(SEGREMIX_PROFILE_LINEAR, 0.3, z0, kap, ph, &F, &dF);
-                        kreference(SEGREMIX_PROFILE_LINEAR, 0.3, z0, kap, ph, &Fr, &dFr, &me);
-                        CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 1e-9,
-                              "kappa %g linear closed-form edge z0=%g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
-                              kap, z0, ph, F, Fr, dF, dFr);
-                    }
+        /* LINEAR's closed form (z0 <= 1; segremix__mf_linear_k) against the reference where it
+           hands over to the panels: both sides of z0 = 1, and phibar up to 1 - 1e-12 at
+           z0 0.01 .. 1, where for kappa near 1 the form's terms would cancel (T > 64) or the
+           column is too uniform for dF's differences, so that the panels take the call (an
+           instrumented build takes both paths on this grid) */
+        const double ez[] = {0.01, 0.1, 0.5, 1.0 - 1e-9, 1.0 + 1e-9};
+        int e, d;
+        for (q = 1; q < NKAP + full; q++)
+            for (e = 0; e < 5; e++)
+                for (d = 1; d <= 12; d++) {
+                    double kap = kappas[q], z0 = ez[e], ph = 1.0 - pow(10.0, -(double)d), F = -1.0, dF = -1.0;
+                    ld Fr, dFr, me;
+                    callk(SEGREMIX_PROFILE_LINEAR, 0.3, z0, kap, ph, &F, &dF);
+                    kreference(SEGREMIX_PROFILE_LINEAR, 0.3, z0, kap, ph, &Fr, &dFr, &me);
+                    CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 1e-9,
+                          "kappa %g linear closed-form edge z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+                          kap, z0, ph, F, Fr, dF, dFr);
                 }
     }
     /* the reference's own quadrature keeps the mean it was bisected for */

@@ -717,20 +717,21 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    logit x of phi (omk e^{x_base} = expm1(omk phibar/z0)/(1 - e^{-(1-phibar)/z0}), omk =
    1 - kappa, x_base - x_surface = (1 - kappa phibar)/z0), and the same panels run in |x| on
    each side of phi = 1/2 with the nodes' zeta from G(x) (one log a node), below it also
-   around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR with the layer 28 (in
-   x) inside both ends: closed form in dilogarithms. D = 0, S = 0 and phibar = 0, 1 do not
+   around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR for z0 <= 1, wherever
+   the layer lies: closed form in dilogarithms (the panels where its terms would cancel:
+   kappa near 1 in columns of nearly pure fines). D = 0, S = 0 and phibar = 0, 1 do not
    depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
    3.6e-14 (LINEAR), 3.8e-13 (BAGNOLD); in dF 3.0e-13 (LINEAR), 5.5e-12 (BAGNOLD); with
-   kappa (a second reference, quadrature in zeta with Newton per point) the same at 1e-8 and
-   less at 0.3, 0.6, 0.89, 0.99, 0.9999 (F 3.5e-14 and 2.7e-13, dF 2.7e-13 and 5.2e-12 at
-   most).
-   Cost (`make bench-meanflux`, gcc -O2): PLUG 5 ns; LINEAR 11-200 ns; BAGNOLD 20-320 ns
-   (the most for z0 in 0.03 .. 1, over the 300 ns aimed for; docs/integration.md section 10).
-   kappa > 0 costs more, a log per node near the centre: LINEAR 140-880 ns, BAGNOLD
-   290-1730 ns (the most at small z0 and kappa near 1, where the panels below the centre
-   double).
+   kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
+   0.89, 0.99, 0.9999) at most 6.3e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 4.0e-13 and
+   5.5e-12 in dF (make check-meanflux).
+   Cost (`make bench-meanflux`, gcc -O2, means over phibar and bands of z0): PLUG 6 ns;
+   LINEAR 12-200 ns; BAGNOLD 24-275 ns (docs/integration.md section 10). kappa > 0: LINEAR
+   46-285 ns (the most for z0 > 1, panels); BAGNOLD 260-1680 ns, over the 300 ns aimed for
+   below z0 = 1 (a log per node near the centre; the panels below the centre double when
+   kappa > 0.63).
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -4366,18 +4367,6 @@ static double segremix__li2(double x)
            u2 * 4.5189800296199182e-16))))))));
 }
 
-/* LINEAR with kappa in closed form, wherever the layer lies: F = alpha phibar + 2 (1 - alpha) M1,
-   M1 = int zeta phi dzeta. With zeta = z0 (G_b - G(x)), phi dzeta = z0 H'(x) dx,
-   G' = 1 + kappa H' and int H dx = -Li2(-omk e^x)/omk, by parts
-       M1 = -z0 H_t + z0^2 [Li2(-e^L_t) - Li2(-e^L_b)]/omk + kappa z0 phibar (H_b + H_t)/2,
-   L = x - t* (omk e^x = e^L, H = softplus(L)/omk, H_b - H_t = phibar/z0), and with
-   f(phi) dzeta = z0 sigma'(x) dx, int zeta f dzeta = z0 (phibar - phi_t):
-       dF = alpha + 2 (1 - alpha) (phibar - phi_t)/(phi_b - phi_t).
-   Where L > 0 the terms grow like L/omk and L^2: their parts polynomial in L are summed
-   by hand (L_b - L_t = (1 - kappa phibar)/z0), P below, and M1 = P + R with R made of
-   softplus(-|L|) and Li2(-e^-|L|) only. What is left can still cancel where omk is small
-   and the column rich in fines: the terms' size T bounds the rounding (a few T eps), and
-   above T = 64 the call returns 0 for the panels to take it (as where dF would cancel). */
 /* softplus(-|L|) and the Li2 part of Li2(-e^L) (Li2(-e^-|L|), negated for L > 0); past
    |L| = 36 both are +-e^-|L| to 1e-32 relative, and 0 past 745 (no call to exp there) */
 static void segremix__mf_ltail(double L, double *sp, double *li)
@@ -4400,6 +4389,18 @@ static double segremix__sigmoid(double x)
     return 1.0 / (1.0 + SEGREMIX_EXP(-x));
 }
 
+/* LINEAR with kappa in closed form, wherever the layer lies: F = alpha phibar + 2 (1 - alpha) M1,
+   M1 = int zeta phi dzeta. With zeta = z0 (G_b - G(x)), phi dzeta = z0 H'(x) dx,
+   G' = 1 + kappa H' and int H dx = -Li2(-omk e^x)/omk, by parts
+       M1 = -z0 H_t + z0^2 [Li2(-e^L_t) - Li2(-e^L_b)]/omk + kappa z0 phibar (H_b + H_t)/2,
+   L = x - t* (omk e^x = e^L, H = softplus(L)/omk, H_b - H_t = phibar/z0), and with
+   f(phi) dzeta = z0 sigma'(x) dx, int zeta f dzeta = z0 (phibar - phi_t):
+       dF = alpha + 2 (1 - alpha) (phibar - phi_t)/(phi_b - phi_t).
+   Where L > 0 the terms grow like L/omk and L^2: their parts polynomial in L are summed
+   by hand (L_b - L_t = (1 - kappa phibar)/z0), P below, and M1 = P + R with R made of
+   softplus(-|L|) and Li2(-e^-|L|) only. What is left can still cancel where omk is small
+   and the column rich in fines: the terms' size T bounds the rounding (a few T eps), and
+   above T = 64 the call returns 0 for the panels to take it (as where dF would cancel). */
 static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
                                  double xt, double tstar, double *F, double *dF)
 {

@@ -3969,7 +3969,6 @@ static const double segremix__mf_ex4[48] = {
     2.0221593385108869e-10, 1.7874144030774385e-11, 1.4603659146829737e-12, 1.2908374824656043e-13,
     1.437652764573224e-14, 2.3157871537641084e-15, 6.0507904971902129e-16, 2.78920091785006e-16,
 };
-#define SEGREMIX__MF_ZCF 1.0 /* LINEAR with kappa: the closed form up to this z0 */
 #define SEGREMIX__MF_Z0_UNIFORM 1e17 /* above: uniform (F = phibar) */
 #define SEGREMIX__MF_Z0_SHARP 1e-200  /* below: sharp */
 static const double segremix__mf_ex5[60] = {
@@ -4265,11 +4264,16 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
            ln(1 + u) = u - u^2/2 + .. - u^6/6 + u^7/7 (u <= 4e-3 at the panel's first node, the
            largest: the rest below 1e-20). Above ln(1 + omk E) with u = omk E; below
            ln(1 + omk e^t) = t - t* + ln(1 + e^-t/omk) with u = E/omk. */
+        double cu = up ? omk * emxs : emxs / omk, c0 = up ? q->Ls : (q->ts - q->tstar) - q->Ls;
+        double l1[12];
         for (k = 0; k < 12; k++) {
-            double E = emxs * r[k], u = up ? omk * E : E / omk;
-            double l1 = u * (1.0 + u * (-0.5 + u * (1.0 / 3.0 + u * (-0.25 + u * (0.2 + u * (-1.0 / 6.0 + u / 7.0))))));
-            o[k] = z0 * (tau[k] + kr * (up ? q->Ls - l1 : (q->ts + tau[k] - q->tstar - q->Ls) + l1));
+            double u = cu * r[k];
+            l1[k] = u * (1.0 + u * (-0.5 + u * (1.0 / 3.0 + u * (-0.25 + u * (0.2 + u * (-1.0 / 6.0 + u / 7.0))))));
         }
+        if (up)
+            for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * (c0 - l1[k]));
+        else
+            for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * ((c0 + tau[k]) + l1[k]));
     } else if (q->fastlog)
         for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * SEGREMIX_LOG(1.0 + arg[k]));
     else
@@ -4398,9 +4402,14 @@ static double segremix__sigmoid(double x)
        dF = alpha + 2 (1 - alpha) (phibar - phi_t)/(phi_b - phi_t).
    Where L > 0 the terms grow like L/omk and L^2: their parts polynomial in L are summed
    by hand (L_b - L_t = (1 - kappa phibar)/z0), P below, and M1 = P + R with R made of
-   softplus(-|L|) and Li2(-e^-|L|) only. What is left can still cancel where omk is small
-   and the column rich in fines: the terms' size T bounds the rounding (a few T eps), and
-   above T = 64 the call returns 0 for the panels to take it (as where dF would cancel). */
+   softplus(-|L|) and Li2(-e^-|L|) only. What is left still cancels where omk is small and
+   the column rich in fines, and where z0 is large (M1 = phibar/2 + O(1/z0) from terms of
+   z0's size): the terms' size T (with both Li2 parts, whose own roundings the difference
+   keeps) bounds the rounding to a few T eps, and above T = 64 the call returns 0 for the
+   panels to take it (as where dF would cancel). Measured over phibar in (0,1): the form
+   takes every call to z0 = 0.5 (kappa <= 0.9: to 2), half at z0 = 10, 1 % at 100, so it
+   is not tried past z0 = 10; errors (test_meanflux --full) at most 6.3e-14 in F, 4e-13 in
+   dF. */
 static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
                                  double xt, double tstar, double *F, double *dF)
 {
@@ -4419,7 +4428,8 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     else
         P = 0.0;
     R = r2 + r3 - r1;
-    T = segremix__max(segremix__max(SEGREMIX_FABS(r1), SEGREMIX_FABS(r2)), segremix__max(r3, P));
+    T = segremix__max(segremix__max(SEGREMIX_FABS(r1), z0 * zk * (SEGREMIX_FABS(lt) + SEGREMIX_FABS(lb))),
+                      segremix__max(r3, P));
     if (!(T <= 64.0)) return 0;
     /* phi_b, phi_t as 1 - sigma(-x) where phibar > 1/2 (1 - phibar exact there) */
     sgn = phibar <= 0.5 ? 1.0 : -1.0;
@@ -4465,7 +4475,7 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
     xb = (lA - lB) + tstar; /* lA - lB = x_b - t* = ln(omk e^{x_b}) */
     dl = (1.0 - kappa * phibar) / z0; /* x_b - x_t */
     xt = xb - dl;
-    if (kind == SEGREMIX_PROFILE_LINEAR && z0 <= SEGREMIX__MF_ZCF &&
+    if (kind == SEGREMIX_PROFILE_LINEAR && z0 <= 10.0 &&
         segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF))
         return;
     if (xb <= 0.0) {

@@ -458,15 +458,15 @@ static void test_kappa_reference(int full)
                        kap, names[k], ef, wf_z, wf_p, ed, wd_z, wd_p);
         }
     {
-        /* LINEAR's closed form (z0 <= 1; segremix__mf_linear_k) against the reference where it
-           hands over to the panels: both sides of z0 = 1, and phibar up to 1 - 1e-12 at
-           z0 0.01 .. 1, where for kappa near 1 the form's terms would cancel (T > 64) or the
-           column is too uniform for dF's differences, so that the panels take the call (an
-           instrumented build takes both paths on this grid) */
-        const double ez[] = {0.01, 0.1, 0.5, 1.0 - 1e-9, 1.0 + 1e-9};
+        /* LINEAR's closed form (segremix__mf_linear_k) against the reference where it hands
+           over to the panels: phibar up to 1 - 1e-12 at z0 0.01 .. 300, where for kappa near
+           1, or z0 large, the form's terms would cancel (T > 64) or the column is too uniform
+           for dF's differences, so that the panels take the call (an instrumented build takes
+           both paths on this grid) */
+        const double ez[] = {0.01, 0.1, 0.5, 3.0, 30.0, 100.0, 300.0};
         int e, d;
         for (q = 1; q < NKAP + full; q++)
-            for (e = 0; e < 5; e++)
+            for (e = 0; e < 7; e++)
                 for (d = 1; d <= 12; d++) {
                     double kap = kappas[q], z0 = ez[e], ph = 1.0 - pow(10.0, -(double)d), F = -1.0, dF = -1.0;
                     ld Fr, dFr, me;

@@ -1,5 +1,6 @@
 /* tests/bench/meanflux_bench.c - ns per call of segremix_mean_flux (issue 12), by profile
-   and by range of z0, F and dF both wanted, for kappa = 0 and three kappa > 0. Timings are printed, never tested.
+   and by range of z0, F and dF both wanted, for kappa = 0 and three kappa > 0: means over
+   each band, and the dearest single call of a grid. Timings are printed, never tested.
    Build and run: make bench-meanflux */
 #define _POSIX_C_SOURCE 199309L
 #define SEGREMIX_IMPLEMENTATION
@@ -58,6 +59,32 @@ int main(void)
         }
         printf("\n");
     }
+    /* the dearest single call: z0 at 4 a decade from 1e-6 to 1e3, phibar 0.05 .. 0.95,
+       each point called 400 times in a row (least of 3) */
+    printf("%-20s", "worst single call");
+    for (k = 0; k < 3; k++) {
+        double worst = 0.0, wz = 0.0, wp = 0.0;
+        int iz, ip;
+        for (iz = 0; iz <= 36; iz++)
+            for (ip = 0; ip <= 18; ip++) {
+                double z0 = pow(10.0, -6.0 + 0.25 * iz), ph = 0.05 + 0.05 * ip, best = 1e30;
+                for (rep = 0; rep < 3; rep++) {
+                    double t0 = now(), t1;
+                    for (i = 0; i < 400; i++) {
+                        segremix_params p = segremix_params_default(1.0, z0);
+                        double F, dF;
+                        p.kappa = kappas[q];
+                        segremix_mean_flux(&p, 1.0, ph, kinds[k], 0.3, &F, &dF);
+                        sink += F + dF;
+                    }
+                    t1 = now();
+                    if (t1 - t0 < best) best = t1 - t0;
+                }
+                if (best > worst) { worst = best; wz = z0; wp = ph; }
+            }
+        printf(" %5.0f (%.0e,%.2f)", 1e9 * worst / 400.0, wz, wp);
+    }
+    printf("   ns (z0, phibar)\n");
     }
     printf("(checksum %g)\n", sink);
     return 0;

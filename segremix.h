@@ -717,9 +717,10 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    logit x of phi (omk e^{x_base} = expm1(omk phibar/z0)/(1 - e^{-(1-phibar)/z0}), omk =
    1 - kappa, x_base - x_surface = (1 - kappa phibar)/z0), and the same panels run in |x| on
    each side of phi = 1/2 with the nodes' zeta from G(x) (one log a node), below it also
-   around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR for z0 <= 1, wherever
-   the layer lies: closed form in dilogarithms (the panels where its terms would cancel:
-   kappa near 1 in columns of nearly pure fines). D = 0, S = 0 and phibar = 0, 1 do not
+   around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR, wherever the layer
+   lies: closed form in dilogarithms, except where its terms would cancel (z0 past about 1,
+   or kappa near 1 in columns of nearly pure fines), which the panels take. D = 0, S = 0 and
+   phibar = 0, 1 do not
    depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
@@ -728,10 +729,10 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    0.89, 0.99, 0.9999) at most 6.3e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 4.0e-13 and
    5.5e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2, means over phibar and bands of z0): PLUG 6 ns;
-   LINEAR 12-200 ns; BAGNOLD 24-275 ns (docs/integration.md section 10). kappa > 0: LINEAR
-   46-285 ns (the most for z0 > 1, panels); BAGNOLD 260-1680 ns, over the 300 ns aimed for
+   LINEAR 13-204 ns; BAGNOLD 25-290 ns (docs/integration.md section 10). kappa > 0: LINEAR
+   49-275 ns (the most for z0 > 1, panels); BAGNOLD 256-1570 ns, over the 300 ns aimed for
    below z0 = 1 (a log per node near the centre; the panels below the centre double when
-   kappa > 0.63).
+   kappa > 0.63). The dearest single calls cost about twice their band's mean.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);

@@ -4372,11 +4372,18 @@ static double segremix__li2(double x)
            u2 * 4.5189800296199182e-16))))))));
 }
 
-/* softplus(-|L|) and the Li2 part of Li2(-e^L) (Li2(-e^-|L|), negated for L > 0); past
-   |L| = 36 both are +-e^-|L| to 1e-32 relative, and 0 past 745 (no call to exp there) */
-static void segremix__mf_ltail(double L, double *sp, double *li)
+/* e^-|L| (0 past |L| = 745, without a call to exp there) */
+static double segremix__mf_eabs(double L)
 {
-    double A = SEGREMIX_FABS(L), e = A > 745.0 ? 0.0 : SEGREMIX_EXP(-A);
+    double A = SEGREMIX_FABS(L);
+    return A > 745.0 ? 0.0 : SEGREMIX_EXP(-A);
+}
+
+/* softplus(-|L|) and the Li2 part of Li2(-e^L) (Li2(-e^-|L|), negated for L > 0) from
+   e = e^-|L|; past |L| = 36 both are +-e to 1e-32 relative */
+static void segremix__mf_ltail(double L, double e, double *sp, double *li)
+{
+    double A = SEGREMIX_FABS(L);
     if (A > 36.0) {
         *sp = e;
         *li = L <= 0.0 ? -e : e;
@@ -4416,9 +4423,11 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
 {
     double omk = 1.0 - kappa, Lb = xb - tstar, Lt = xt - tstar, P, R, T, zk = z0 / omk;
     double sb, st, lb, lt, r1, r2, r3;
-    double sgn, ref, pb, pt;
-    segremix__mf_ltail(Lb, &sb, &lb);
-    segremix__mf_ltail(Lt, &st, &lt);
+    double sgn, ref, pb, pt, eb = segremix__mf_eabs(Lb), et = segremix__mf_eabs(Lt);
+    /* |Li2(-e)| >= 3e/4 on [0, 1]: where the Li2 parts alone exceed T's bound, no more */
+    if (!(z0 * zk * 0.75 * (eb + et) <= 64.0)) return 0;
+    segremix__mf_ltail(Lb, eb, &sb, &lb);
+    segremix__mf_ltail(Lt, et, &st, &lt);
     r1 = zk * st;
     r2 = z0 * zk * (lt - lb);
     r3 = 0.5 * kappa * phibar * zk * (sb + st);
@@ -4451,6 +4460,41 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     return 1;
 }
 
+/* 8-point Gauss-Legendre on [0,1] */
+static const double segremix__gl8_x[8] = {
+    0.019855071751231856, 0.10166676129318658, 0.2372337950418355, 0.4082826787521751,
+    0.591717321247825, 0.7627662049581645, 0.8983332387068135, 0.9801449282487682};
+static const double segremix__gl8_w[8] = {
+    0.05061426814518809, 0.11119051722668723, 0.1568533229389437, 0.181341891689181,
+    0.181341891689181, 0.1568533229389437, 0.11119051722668723, 0.05061426814518809};
+
+/* LINEAR with kappa on a column at most 1 wide in x (z0 >= 1 - kappa phibar), where the
+   closed form cancels: one 8-point Gauss-Legendre panel over the whole column in
+   tau = x_b - x, with no split at the centre (the integrand is analytic in |Im x| < pi,
+   and on a panel of length 1 the rule's error is about (2 pi)^-16 relative). M1 = int zeta
+   phi dzeta = z0 int zeta H' dx, zeta = z0 [tau + kr log1p(omk e^x expm1(tau)/(1 + omk e^x))],
+   H' = e^x/(1 + omk e^x), e^x = e^x_b/(1 + expm1(tau)); dF = alpha + 2 (1 - alpha) <zeta>
+   with the weight sigma'(x) at the same nodes. Returns 0 unless |x| <= 30 at both ends. */
+static int segremix__mf_linear_sliver(double alpha, double z0, double kappa, double phibar, double xb,
+                                      double dl, double *F, double *dF)
+{
+    double omk = 1.0 - kappa, kr = kappa / omk, exb, m1 = 0.0, sw = 0.0, sz = 0.0;
+    int k;
+    if (!(dl <= 1.0 && xb <= 30.0 && xb - dl >= -30.0)) return 0;
+    exb = SEGREMIX_EXP(xb);
+    for (k = 0; k < 8; k++) {
+        double tau = dl * segremix__gl8_x[k], em = SEGREMIX_EXPM1(tau), ex = exb / (1.0 + em);
+        double d = 1.0 + omk * ex, zeta = z0 * (tau + kr * SEGREMIX_LOG1P(omk * ex * em / d));
+        double sp = ex / ((1.0 + ex) * (1.0 + ex));
+        m1 += segremix__gl8_w[k] * zeta * (ex / d);
+        sw += segremix__gl8_w[k] * sp;
+        sz += segremix__gl8_w[k] * zeta * sp;
+    }
+    *F = alpha * phibar + 2.0 * (1.0 - alpha) * (z0 * dl * m1);
+    *dF = alpha + 2.0 * (1.0 - alpha) * (sz / sw);
+    return 1;
+}
+
 /* F and dF for 0 < kappa < 1, 0 < phibar < 1, z0 in [SHARP, UNIFORM), a = phibar/z0 >= 1e-300 */
 static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, double phibar,
                                double *F, double *dF)
@@ -4474,10 +4518,13 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
     lA = A > 50.0 ? A : SEGREMIX_LOG(SEGREMIX_EXPM1(A));
     lB = b > 50.0 ? 0.0 : segremix__log1mexp(b);
     xb = (lA - lB) + tstar; /* lA - lB = x_b - t* = ln(omk e^{x_b}) */
-    dl = (1.0 - kappa * phibar) / z0; /* x_b - x_t */
+    /* x_b - x_t; 1 - kappa phibar as omk + kappa (1 - phibar) where that is the exact form
+       (kappa near 1 and phibar near 1 leave 1e-4 of it, and 1e-12 of 1e-4 would be lost) */
+    dl = (phibar > 0.5 ? omk + kappa * (1.0 - phibar) : 1.0 - kappa * phibar) / z0;
     xt = xb - dl;
-    if (kind == SEGREMIX_PROFILE_LINEAR && z0 <= 10.0 &&
-        segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF))
+    if (kind == SEGREMIX_PROFILE_LINEAR &&
+        ((z0 <= 10.0 && segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF)) ||
+         segremix__mf_linear_sliver(alpha, z0, kappa, phibar, xb, dl, F, dF)))
         return;
     if (xb <= 0.0) {
         /* all of the column above the centre */
@@ -4573,6 +4620,14 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                          zz / sq * (1.25 * e2 + r * ((15.0 / 16.0) * e4 + r * ((525.0 / 64.0) * e6 +
                                                                  r * ((51975.0 / 256.0) * e8 + r * (10135125.0 / 1024.0) * e10))));
                 }
+                *F = segremix__min(1.0, segremix__max(0.0, f));
+                if (dF) *dF = df;
+                return SEGREMIX_OK;
+            }
+            if (profile == SEGREMIX_PROFILE_LINEAR && z0 <= 10.0 &&
+                segremix__mf_linear_k(alpha, z0, 0.0, phibar, a + dL, dL - b, 0.0, &f, &df)) {
+                /* the closed form of the kappa section at kappa = 0 (x at the base c/z0 =
+                   a + dL, at the surface (c - 1)/z0 = dL - b) */
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
                 return SEGREMIX_OK;

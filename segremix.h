@@ -710,7 +710,8 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    u/ubar, dF = u(phibar)/ubar), phibar = 0 and 1.
    Method: where the logistic layer lies 28 z0 inside the column and z0 <= 1/56, Sommerfeld's
    expansion (exact for LINEAR: F = G(c) + (pi^2/3)(1-alpha) z0^2, dF = g(c), G = int_0 g,
-   c the centre of (3.4); five terms for BAGNOLD); elsewhere a fixed composite 12-point
+   c the centre of (3.4); five terms for BAGNOLD); elsewhere LINEAR in closed form (that of
+   kappa below, at kappa = 0) where its rounding bound allows, and otherwise a fixed composite 12-point
    Gauss-Legendre rule in x = |zeta - c|/z0 on each side of c (at most 96 nodes, 120 for
    BAGNOLD), with the surface panel mapped for BAGNOLD's (1-zeta)^{3/2}. No iteration.
    kappa > 0 (kappa == 0 takes the path above unchanged): the centre has a closed form in the
@@ -719,20 +720,21 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    each side of phi = 1/2 with the nodes' zeta from G(x) (one log a node), below it also
    around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR, wherever the layer
    lies: closed form in dilogarithms, except where its terms would cancel (z0 past about 1,
-   or kappa near 1 in columns of nearly pure fines), which the panels take. D = 0, S = 0 and
-   phibar = 0, 1 do not
+   or kappa near 1 in columns of nearly pure fines): there one 8-point panel over the whole
+   column when it is at most 1 wide in x, else the panels. D = 0, S = 0 and phibar = 0, 1 do not
    depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
-   3.6e-14 (LINEAR), 3.8e-13 (BAGNOLD); in dF 3.0e-13 (LINEAR), 5.5e-12 (BAGNOLD); with
+   8.9e-15 (LINEAR), 3.8e-13 (BAGNOLD); in dF 1.5e-13 (LINEAR), 5.5e-12 (BAGNOLD); with
    kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
-   0.89, 0.99, 0.9999) at most 6.3e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 4.0e-13 and
+   0.89, 0.99, 0.9999) at most 4.8e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 3.4e-13 and
    5.5e-12 in dF (make check-meanflux).
-   Cost (`make bench-meanflux`, gcc -O2, means over phibar and bands of z0): PLUG 6 ns;
-   LINEAR 13-204 ns; BAGNOLD 25-290 ns (docs/integration.md section 10). kappa > 0: LINEAR
-   49-275 ns (the most for z0 > 1, panels); BAGNOLD 256-1570 ns, over the 300 ns aimed for
-   below z0 = 1 (a log per node near the centre; the panels below the centre double when
-   kappa > 0.63). The dearest single calls cost about twice their band's mean.
+   Cost (`make bench-meanflux`, gcc -O2; means over phibar and bands of z0, and the dearest
+   single call of a grid): PLUG 6 ns; LINEAR 12-150 ns, at most 170 ns a call; BAGNOLD 23-280
+   ns, at most 460 ns (z0 ~ 0.02: both sides' panels; docs/integration.md section 10).
+   kappa > 0: LINEAR 54-206 ns, at most 300 ns a call; BAGNOLD 240-1500 ns, up to 1600 ns
+   a call, over the 300 ns aimed for below z0 = 1 (a log per node near the centre; the
+   panels below the centre double when kappa > 0.63).
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -4416,8 +4418,8 @@ static double segremix__sigmoid(double x)
    keeps) bounds the rounding to a few T eps, and above T = 64 the call returns 0 for the
    panels to take it (as where dF would cancel). Measured over phibar in (0,1): the form
    takes every call to z0 = 0.5 (kappa <= 0.9: to 2), half at z0 = 10, 1 % at 100, so it
-   is not tried past z0 = 10; errors (test_meanflux --full) at most 6.3e-14 in F, 4e-13 in
-   dF. */
+   is not tried past z0 = 10; errors (test_meanflux --full, with the rules that take over)
+   at most 4.8e-14 in F, 3.4e-13 in dF. */
 static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
                                  double xt, double tstar, double *F, double *dF)
 {

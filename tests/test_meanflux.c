@@ -722,6 +722,45 @@ static void test_scaling(void)
     CHECK(Fa == Fb && da == db, "z0 alone: %.17g %.17g", Fa, Fb);
 }
 
+/* Random points between the grids above (a fixed seed): kappa with 1 - kappa log-uniform in
+   [1e-4, 1] (a fifth at kappa = 0), z0 log-uniform in [1e-7, 1e5], phibar uniform or within
+   1e-12 .. 1 of 0 or 1, LINEAR with a random alpha (and a quarter BAGNOLD), against the
+   references; 600 points (--full: 6000) */
+static void test_random_points(int full)
+{
+    unsigned long s = 20261215UL;
+    int i, n = full ? 6000 : 600;
+    double ef = 0.0, ed = 0.0;
+    for (i = 0; i < n; i++) {
+        double u[6], kap, z0, ph, al, F = -1.0, dF = -1.0;
+        int j, kind;
+        ld Fr, dFr, me;
+        for (j = 0; j < 6; j++) {
+            s = s * 6364136223846793005UL + 1442695040888963407UL;
+            u[j] = ((double)((s >> 11) & 0xFFFFFFFFFFFFFUL) + 0.5) / 4503599627370496.0;
+        }
+        kap = u[0] < 0.2 ? 0.0 : 1.0 - pow(10.0, -4.0 * u[1]);
+        z0 = pow(10.0, -7.0 + 12.0 * u[2]);
+        ph = u[3] < 0.7 ? u[4] : (u[3] < 0.85 ? pow(10.0, -12.0 * u[4]) : 1.0 - pow(10.0, -12.0 * u[4]));
+        kind = u[5] < 0.25 ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR;
+        al = u[1];
+        if (kap == 0.0) {
+            segremix_params p = segremix_params_default(1.0, z0);
+            CHECK(segremix_mean_flux(&p, 1.0, ph, kind, al, &F, &dF) == SEGREMIX_OK, "random point %d", i);
+            reference(kind, al, z0, ph, &Fr, &dFr);
+        } else {
+            CHECK(callk(kind, al, z0, kap, ph, &F, &dF) == SEGREMIX_OK, "random point %d", i);
+            kreference(kind, al, z0, kap, ph, &Fr, &dFr, &me);
+        }
+        if (fabs((double)((ld)F - Fr)) > ef) ef = fabs((double)((ld)F - Fr));
+        if (fabs((double)((ld)dF - dFr)) > ed) ed = fabs((double)((ld)dF - dFr));
+        CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 1e-9,
+              "random point kind %d alpha %.17g kappa %.17g z0 %.17g phibar %.17g: F %.17g ref %.17Lg dF %.17g ref %.17Lg",
+              kind, al, kap, z0, ph, F, Fr, dF, dFr);
+    }
+    if (full) printf("random points: %d, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", n, ef, ed);
+}
+
 int main(int argc, char **argv)
 {
     int full = argc > 1 && strcmp(argv[1], "--full") == 0;
@@ -730,6 +769,7 @@ int main(int argc, char **argv)
     test_reference(full);
     test_kappa_reference(full);
     test_kappa_more();
+    test_random_points(full);
     test_limits();
     test_monotone();
     test_bad();

@@ -710,8 +710,9 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    u/ubar, dF = u(phibar)/ubar), phibar = 0 and 1.
    Method: where the logistic layer lies 28 z0 inside the column and z0 <= 1/56, Sommerfeld's
    expansion (exact for LINEAR: F = G(c) + (pi^2/3)(1-alpha) z0^2, dF = g(c), G = int_0 g,
-   c the centre of (3.4); five terms for BAGNOLD); elsewhere LINEAR in closed form (that of
-   kappa below, at kappa = 0) where its rounding bound allows, and otherwise a fixed composite 12-point
+   c the centre of (3.4); five terms for BAGNOLD); elsewhere LINEAR with z0 < 1 in closed
+   form (that of kappa below, at kappa = 0) where its rounding bound allows, and otherwise a
+   fixed composite 12-point
    Gauss-Legendre rule in x = |zeta - c|/z0 on each side of c (at most 96 nodes, 120 for
    BAGNOLD), with the surface panel mapped for BAGNOLD's (1-zeta)^{3/2}. No iteration.
    kappa > 0 (kappa == 0 takes the path above unchanged): the centre has a closed form in the
@@ -719,22 +720,23 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    1 - kappa, x_base - x_surface = (1 - kappa phibar)/z0), and the same panels run in |x| on
    each side of phi = 1/2 with the nodes' zeta from G(x) (one log a node), below it also
    around x = -ln(1 - kappa) where 1 - phi turns to its tail; LINEAR, wherever the layer
-   lies: closed form in dilogarithms, except where its terms would cancel (z0 past about 1,
-   or kappa near 1 in columns of nearly pure fines): there one 8-point panel over the whole
-   column when it is at most 1 wide in x, else the panels. D = 0, S = 0 and phibar = 0, 1 do not
+   lies, for z0 < 1: closed form in dilogarithms, except where its terms would cancel (kappa
+   near 1 in columns of nearly pure fines), which the panels take; for z0 >= 1 one 8-point
+   Gauss-Legendre panel over the whole column (at most 1 wide in x). D = 0, S = 0 and phibar = 0, 1 do not
    depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
-   8.9e-15 (LINEAR), 3.8e-13 (BAGNOLD); in dF 1.5e-13 (LINEAR), 5.5e-12 (BAGNOLD); with
+   2.4e-15 (LINEAR), 3.8e-13 (BAGNOLD); in dF 7.4e-14 (LINEAR), 5.5e-12 (BAGNOLD); with
    kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
-   0.89, 0.99, 0.9999) at most 4.8e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 3.4e-13 and
+   0.89, 0.99, 0.9999) at most 1.2e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
    5.5e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2; means over phibar and bands of z0, and the dearest
-   single call of a grid): PLUG 6 ns; LINEAR 12-150 ns, at most 170 ns a call; BAGNOLD 23-280
-   ns, at most 460 ns (z0 ~ 0.02: both sides' panels; docs/integration.md section 10).
-   kappa > 0: LINEAR 54-206 ns, at most 300 ns a call; BAGNOLD 240-1500 ns, up to 1600 ns
-   a call, over the 300 ns aimed for below z0 = 1 (a log per node near the centre; the
-   panels below the centre double when kappa > 0.63).
+   single call of a grid, as ranges over runs): PLUG 6 ns; LINEAR 12-160 ns, 195-254 ns at
+   most a call; BAGNOLD 24-296 ns, 475-609 ns at most (z0 ~ 0.02: both sides' panels;
+   docs/integration.md section 10). kappa > 0: LINEAR 56-232 ns, 256-324 ns at most a call
+   (z0 ~ 1); BAGNOLD 254-1612 ns, up to 2400 ns a call, over the 300 ns aimed for below
+   z0 = 1 (a log per node near the centre; the panels below the centre double when
+   kappa > 0.63).
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -4415,11 +4417,12 @@ static double segremix__sigmoid(double x)
    softplus(-|L|) and Li2(-e^-|L|) only. What is left still cancels where omk is small and
    the column rich in fines, and where z0 is large (M1 = phibar/2 + O(1/z0) from terms of
    z0's size): the terms' size T (with both Li2 parts, whose own roundings the difference
-   keeps) bounds the rounding to a few T eps, and above T = 64 the call returns 0 for the
-   panels to take it (as where dF would cancel). Measured over phibar in (0,1): the form
-   takes every call to z0 = 0.5 (kappa <= 0.9: to 2), half at z0 = 10, 1 % at 100, so it
-   is not tried past z0 = 10; errors (test_meanflux --full, with the rules that take over)
-   at most 4.8e-14 in F, 3.4e-13 in dF. */
+   keeps) bounds the rounding to a few T eps, and above T = 16 the call returns 0 for
+   another rule to take it (as where dF would cancel; at T = 64 F moved by 1e-13 against
+   phibar at kappa = 1 - 1e-15, not monotone). Measured over phibar in (0,1): the form takes
+   every call to z0 = 0.05 (kappa <= 0.9: to 0.5; kappa <= 0.3: to 1); it is tried for
+   z0 < 1 only (past it segremix__mf_linear_sliver, the column at most 1 wide in x). Errors (test_meanflux
+   --full, with the rules that take over) at most 1.2e-14 in F, 2.4e-13 in dF. */
 static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
                                  double xt, double tstar, double *F, double *dF)
 {
@@ -4427,7 +4430,7 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     double sb, st, lb, lt, r1, r2, r3;
     double sgn, ref, pb, pt, eb = segremix__mf_eabs(Lb), et = segremix__mf_eabs(Lt);
     /* |Li2(-e)| >= 3e/4 on [0, 1]: where the Li2 parts alone exceed T's bound, no more */
-    if (!(z0 * zk * 0.75 * (eb + et) <= 64.0)) return 0;
+    if (!(z0 * zk * 0.75 * (eb + et) <= 16.0)) return 0;
     segremix__mf_ltail(Lb, eb, &sb, &lb);
     segremix__mf_ltail(Lt, et, &st, &lt);
     r1 = zk * st;
@@ -4442,7 +4445,7 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     R = r2 + r3 - r1;
     T = segremix__max(segremix__max(SEGREMIX_FABS(r1), z0 * zk * (SEGREMIX_FABS(lt) + SEGREMIX_FABS(lb))),
                       segremix__max(r3, P));
-    if (!(T <= 64.0)) return 0;
+    if (!(T <= 16.0)) return 0;
     /* phi_b, phi_t as 1 - sigma(-x) where phibar > 1/2 (1 - phibar exact there) */
     sgn = phibar <= 0.5 ? 1.0 : -1.0;
     ref = phibar <= 0.5 ? phibar : 1.0 - phibar;
@@ -4470,10 +4473,11 @@ static const double segremix__gl8_w[8] = {
     0.05061426814518809, 0.11119051722668723, 0.1568533229389437, 0.181341891689181,
     0.181341891689181, 0.1568533229389437, 0.11119051722668723, 0.05061426814518809};
 
-/* LINEAR with kappa on a column at most 1 wide in x (z0 >= 1 - kappa phibar), where the
-   closed form cancels: one 8-point Gauss-Legendre panel over the whole column in
-   tau = x_b - x, with no split at the centre (the integrand is analytic in |Im x| < pi,
-   and on a panel of length 1 the rule's error is about (2 pi)^-16 relative). M1 = int zeta
+/* LINEAR with kappa on a column at most 1 wide in x (z0 >= 1 - kappa phibar; taken from
+   z0 = 1 on, where the closed form starts to cancel): one 8-point Gauss-Legendre panel over
+   the whole column in tau = x_b - x, with no split at the centre (the integrand is analytic
+   in |Im x| < pi, and on a panel of length 1 the rule's error is about rho^-16 relative,
+   rho = 2 pi + sqrt(4 pi^2 + 1) ~ 12.6: 3e-18). M1 = int zeta
    phi dzeta = z0 int zeta H' dx, zeta = z0 [tau + kr log1p(omk e^x expm1(tau)/(1 + omk e^x))],
    H' = e^x/(1 + omk e^x), e^x = e^x_b/(1 + expm1(tau)); dF = alpha + 2 (1 - alpha) <zeta>
    with the weight sigma'(x) at the same nodes. Returns 0 unless |x| <= 30 at both ends. */
@@ -4525,7 +4529,7 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
     dl = (phibar > 0.5 ? omk + kappa * (1.0 - phibar) : 1.0 - kappa * phibar) / z0;
     xt = xb - dl;
     if (kind == SEGREMIX_PROFILE_LINEAR &&
-        ((z0 <= 10.0 && segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF)) ||
+        ((z0 < 1.0 && segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF)) ||
          segremix__mf_linear_sliver(alpha, z0, kappa, phibar, xb, dl, F, dF)))
         return;
     if (xb <= 0.0) {
@@ -4626,7 +4630,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            if (profile == SEGREMIX_PROFILE_LINEAR && z0 <= 10.0 &&
+            if (profile == SEGREMIX_PROFILE_LINEAR && z0 < 1.0 &&
                 segremix__mf_linear_k(alpha, z0, 0.0, phibar, a + dL, dL - b, 0.0, &f, &df)) {
                 /* the closed form of the kappa section at kappa = 0 (x at the base c/z0 =
                    a + dL, at the surface (c - 1)/z0 = dL - b) */

@@ -761,6 +761,50 @@ static void test_random_points(int full)
     if (full) printf("random points: %d, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", n, ef, ed);
 }
 
+/* F non-decreasing in phibar at random points (a fixed seed), compared with its value at
+   phibar (1 + 1e-7) (or 1 - that of 1 - phibar), and dF >= 0: z0 1e-12 .. 1e10, kappa 0, uniform
+   or 1 - 10^-(0..15), phibar uniform or within 1e-15 .. 1 of 0 or 1, LINEAR with a random alpha
+   and BAGNOLD; half the points in the corner kappa > 1 - 1e-10, z0 1e-9 .. 1e-6, phibar within
+   1e-6 .. 1e-12 of 1, where LINEAR's closed form once moved F by 1e-13 against phibar (T <= 64,
+   the bound now 16). The tolerance, 3e-14, is twice the largest error of LINEAR's F in
+   test_kappa_reference's grid (and 30 times below the 1e-12 aimed for). 20000 points (--full: 2e5). */
+static void test_random_monotone(int full)
+{
+    unsigned long s = 1215UL;
+    int i, n = full ? 200000 : 20000, bad = 0;
+    for (i = 0; i < n; i++) {
+        double u[6], kap, z0, ph, al, F = -1.0, dF = -1.0, F2 = -1.0, dF2 = -1.0, d;
+        int j, kind;
+        for (j = 0; j < 6; j++) {
+            s = s * 6364136223846793005UL + 1442695040888963407UL;
+            u[j] = ((double)((s >> 11) & 0xFFFFFFFFFFFFFUL) + 0.5) / 4503599627370496.0;
+        }
+        if (i % 2) {
+            kap = 1.0 - pow(10.0, -10.0 - 5.0 * u[0]);
+            z0 = pow(10.0, -9.0 + 3.0 * u[1]);
+            ph = 1.0 - pow(10.0, -6.0 - 6.0 * u[2]);
+        } else {
+            kap = u[0] < 0.25 ? 0.0 : (u[0] < 0.5 ? u[1] : 1.0 - pow(10.0, -15.0 * u[1]));
+            z0 = pow(10.0, -12.0 + 22.0 * u[2]);
+            ph = u[3] < 0.5 ? u[4] : (u[3] < 0.75 ? pow(10.0, -15.0 * u[4]) : 1.0 - pow(10.0, -15.0 * u[4]));
+        }
+        kind = u[5] < 0.3 ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR;
+        al = u[5];
+        if (ph >= 1.0) ph = 0.5;
+        d = 1e-7 * (ph < 0.5 ? ph : 1.0 - ph);
+        if (!(d > 1e-300)) continue;
+        if (callk(kind, al, z0, kap, ph, &F, &dF) != SEGREMIX_OK ||
+            callk(kind, al, z0, kap, ph + d, &F2, &dF2) != SEGREMIX_OK) {
+            bad++;
+            continue;
+        }
+        CHECK(F2 >= F - 3e-14 && dF >= 0.0 && dF2 >= 0.0,
+              "monotone: kind %d alpha %.17g kappa %.17g z0 %.17g phibar %.17g: F %.17g, at +%.3g %.17g (dF %.17g)",
+              kind, al, kap, z0, ph, F, d, F2, dF);
+    }
+    CHECK(bad == 0, "monotone: %d calls refused", bad);
+}
+
 int main(int argc, char **argv)
 {
     int full = argc > 1 && strcmp(argv[1], "--full") == 0;
@@ -770,6 +814,7 @@ int main(int argc, char **argv)
     test_kappa_reference(full);
     test_kappa_more();
     test_random_points(full);
+    test_random_monotone(full);
     test_limits();
     test_monotone();
     test_bad();

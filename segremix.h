@@ -4931,7 +4931,8 @@ SEGREMIX__PRECISE_END
                          AVX2/AVX-512F dispatch; params.phi_tol; params.kappa (the asymmetric
                          flux) and segremix_step_var, segremix_profile_shear; the coarse
                          regime on whole-layer unions with a limited linear remap back;
-                         segremix_mean_flux (with kappa: the asymmetric steady state);
+                         segremix_mean_flux (with kappa: the asymmetric steady state;
+                         LINEAR in closed form below z0 = 1 and one panel above it);
                          precise floating-point mode in -ffast-math units; the end of a
                          call vectorised, the lanes' solve and pivots across lanes, the
                          solve forming its pivots' products itself; capped fronts at D = 0

@@ -458,11 +458,11 @@ static void test_kappa_reference(int full)
                        kap, names[k], ef, wf_z, wf_p, ed, wd_z, wd_p);
         }
     {
-        /* LINEAR's closed form (segremix__mf_linear_k) against the reference where it hands
-           over to the panels: phibar up to 1 - 1e-12 at z0 0.01 .. 300, where for kappa near
-           1, or z0 large, the form's terms would cancel (T > 64) or the column is too uniform
-           for dF's differences, so that the panels take the call (an instrumented build takes
-           both paths on this grid) */
+        /* LINEAR's rules against the reference where they hand over: phibar up to 1 - 1e-12
+           at z0 0.01 .. 300. Below z0 = 1 the closed form (segremix__mf_linear_k), whose
+           terms for kappa near 1 would cancel (T > 16) or whose dF differences the column is
+           too uniform for, so that the panels take the call (an instrumented build takes both
+           paths on this grid); from z0 = 1 on the one-panel rule (segremix__mf_linear_sliver) */
         const double ez[] = {0.01, 0.1, 0.5, 3.0, 30.0, 100.0, 300.0};
         int e, d;
         for (q = 1; q < NKAP + full; q++)

@@ -854,6 +854,15 @@ SEGREMIX__PRECISE_BEGIN
 #define SEGREMIX__NO_CONTRACT 1
 #pragma GCC push_options
 #pragma GCC optimize("fp-contract=off")
+#if defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && !defined(SEGREMIX_KEEP_OPT_LEVEL)
+/* The kernel's passes are written for -O2's vectoriser (fixed-count inner loops over
+   blocks of layers). -O3 re-plans them (unroll-and-jam fuses a pass's outer loop into its
+   inner one, and more): gcc 12 -O3 -march=native ran segremix_step 1.4-1.8x slower than
+   -O2 on a znver3 machine (nz = 20 and 100, measured side by side in one process). So an
+   optimising GCC build compiles the implementation at -O2 (the same bits: no
+   floating-point option depends on the level). SEGREMIX_KEEP_OPT_LEVEL keeps the unit's. */
+#pragma GCC optimize("O2")
+#endif
 #endif
 
 #ifndef SEGREMIX_ASSERT

@@ -106,6 +106,10 @@
                               kernel and the lanes' pivots (GCC/Clang on x86-64 only): the
                               build's own code, the same bits, slower
                               (SEGREMIX_NO_VECTOR_EXTENSIONS: the same)
+     SEGREMIX_KEEP_OPT_LEVEL  with GCC, compile the implementation at the unit's -O level;
+                              by default an optimising unit (-O1, -O3, ...; not -Os) builds
+                              it at -O2, the level its passes are written for (-O3 ran the
+                              step 1.4-1.8x slower): the same bits either way
      SEGREMIX_ALLOW_FAST_MATH in a -ffast-math unit, build the implementation under the
                               unit's own flags instead of in precise mode (or on a compiler
                               that has no precise mode, instead of the #error): the input

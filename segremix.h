@@ -2198,7 +2198,7 @@ SEGREMIX__INLINE void segremix__give_back(int nz, double *x, ptrdiff_t w, double
 }
 
 SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const double *ERR,
-                                         int l0, int l1)
+                                         unsigned fin)
 {
     const size_t w = (size_t)W, bw = SEGREMIX__B * w;
     const size_t n = (size_t)segremix__padded(nz) * w;
@@ -2255,10 +2255,11 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
             lv[j] = v < lv[j] ? v : lv[j];
         }
     }
-    for (l = l0; l < l1; l++) {
+    for (l = 0; l < W; l++) {
         size_t q;
         double E = Eb[l], bx = vx[l], bn = vn[l], bh = hv[l], bl = lv[l], *x = X + l;
         int k, kx = -1, kn = -1;
+        if (!(fin >> l & 1u)) continue;
         for (q = w + (size_t)l; q < bw; q += w) {
             bx = vx[q] > bx ? vx[q] : bx;
             bn = vn[q] < bn ? vn[q] : bn;
@@ -2530,15 +2531,16 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *X,
    SEGREMIX_NO_VECTOR_EXTENSIONS) keeps the build's own code only. */
 typedef void (*segremix__sub_fn)(int nz, int nsub, const double *CB, double kap, double ps,
                                  int seg, int dif, double *X, double *G, double *Q,
-                                 const double *INV, double *ERR, int l0, int l1);
-/* nsub sub-steps, then lanes l0..l1-1 finished (segremix__k_finish; none if l0 == l1) */
+                                 const double *INV, double *ERR, unsigned fin);
+/* nsub sub-steps, then the lanes l with bit l of fin set finished (segremix__k_finish,
+   whose passes over the block serve all of them at once; none if fin == 0) */
 #define SEGREMIX__SUB_FN(name, W, attr)                                                    \
     attr static void name(int nz, int nsub, const double *CB, double kap, double ps,        \
                           int seg, int dif, double *X, double *G, double *Q,                \
-                          const double *INV, double *ERR, int l0, int l1)                   \
+                          const double *INV, double *ERR, unsigned fin)                     \
     {                                                                                       \
         segremix__k_substeps(W, nz, nsub, CB, kap, ps, seg, dif, X, G, Q, INV, ERR);        \
-        if (l1 > l0) segremix__k_finish(W, nz, X, ERR, l0, l1);                             \
+        if (fin) segremix__k_finish(W, nz, X, ERR, fin);                                    \
     }
 SEGREMIX__SUB_FN(segremix__sub1_base, 1, )
 SEGREMIX__SUB_FN(segremix__subw_base, SEGREMIX__MAXW, )
@@ -2593,7 +2595,7 @@ static void segremix__order1(int n, double c, double r, int nsub, double *X,
     segremix__k_start(1, n, X, w->G, w->Q, w->ERR);
     if (r > 0.0) segremix__pivots(n, r, w->INV);
     segremix__sub_for(1)(n, nsub, CB, w->kap, w->ps, c > 0.0, r > 0.0, X, w->G, w->Q, w->INV,
-                         w->ERR, 0, 1);
+                         w->ERR, 1u);
 }
 
 static void segremix__substeps(int order, int n, double c, double r, int nsub, double *X,
@@ -2884,7 +2886,7 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *X,
         segremix__o2_pivots(nz, gam * r, gam, w->INV, w);
         for (s = 0; s < nsub; s++) segremix__ars222(nz, c, r, gam, X, w->INV, &have_be, w);
     }
-    segremix__k_finish(1, nz, X, w->ERR, 0, 1);
+    segremix__k_finish(1, nz, X, w->ERR, 1u);
 }
 #endif /* SEGREMIX_NO_ORDER2 */
 
@@ -3093,7 +3095,7 @@ static void segremix__var_substeps(int order, int n, double c, double r, int nsu
     if (r > 0.0) segremix__var_pivots(n, w->rf, 1.0, w->INV);
     for (s = 0; s < nsub; s++)
         segremix__var_sub(n, w->cf, w->kap, w->ps, c > 0.0, r > 0.0, X, w->G, w->Q, w->INV, w->ERR);
-    segremix__k_finish(1, n, X, w->ERR, 0, 1);
+    segremix__k_finish(1, n, X, w->ERR, 1u);
 }
 
 static void segremix__advance_var(const segremix_params *p, int nz, double h, double dt,
@@ -4894,12 +4896,14 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                 int nn = nmax;
                 for (i = 0; i < nb; i++)
                     if (ns[lane[i]] > n && ns[lane[i]] < nn) nn = ns[lane[i]];
-                sub(nz, nn - n, CB, p->kappa, ps, p->S > 0.0, p->D > 0.0, X, G, Q, INV, ERR, 0,
-                    nn == nmax ? SEGREMIX__W : 0);
+                unsigned fin = 0;
+                for (i = 0; i < nb; i++)
+                    if (ns[lane[i]] == nn) fin |= 1u << i;
+                if (nn == nmax) fin = (1u << SEGREMIX__W) - 1u; /* (spare lanes too) */
+                sub(nz, nn - n, CB, p->kappa, ps, p->S > 0.0, p->D > 0.0, X, G, Q, INV, ERR, fin);
                 if (nn < nmax)
                     for (i = 0; i < nb; i++)
                         if (ns[lane[i]] == nn) {
-                            sub(nz, 0, CB, p->kappa, ps, 0, 0, X, G, Q, INV, ERR, i, i + 1);
                             segremix__lane_out(nz, X, i, phi + (ptrdiff_t)(j0 + lane[i]) * cs, ls);
                             ns[lane[i]] = -1;
                         }

@@ -47,8 +47,8 @@ static double piece(int what, int nz, const segremix_params *p, double *phi, voi
             case P_FLUX: segremix__k_flux(1, nz, CB, 0.0, 0.5, ws->X, ws->G); break;
             case P_UPDATE: segremix__k_update(1, nz, ws->X, ws->Q, ws->ERR); break;
             case P_SOLVE: segremix__k_solve(1, nz, ws->INV, ws->X, ws->Q); break;
-            case P_FINISH: sub(nz, 0, CB, 0.0, 0.5, 0, 0, ws->X, ws->G, ws->Q, ws->INV, ws->ERR, 0, 1); break;
-            case P_SUB: sub(nz, 1, CB, 0.0, 0.5, 1, 1, ws->X, ws->G, ws->Q, ws->INV, ws->ERR, 0, 1); break;
+            case P_FINISH: sub(nz, 0, CB, 0.0, 0.5, 0, 0, ws->X, ws->G, ws->Q, ws->INV, ws->ERR, 1u); break;
+            case P_SUB: sub(nz, 1, CB, 0.0, 0.5, 1, 1, ws->X, ws->G, ws->Q, ws->INV, ws->ERR, 1u); break;
             default: segremix_step(p, nz, 1.0, 1e-3, phi, NULL, work); break;
             }
         }

@@ -2206,12 +2206,18 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
        the sums of the caught parts, then the best value of each rule among the layers
        of that position, with a fixed count and selects of values only, so that the
        passes vectorise even at -O2 (the lanes for W > 1, the B layers of a block for
-       W = 1). Then, per lane, the positions merged and the layer holding the value
-       found by a search that stops at the first hit. Every lane gets what W = 1 gives. */
+       W = 1). Then, per lane, the positions merged, and the layer holding the value: the
+       lowest for the largest, the highest for the smallest. W = 1 finds it by a search
+       that stops at its first hit (from the base, from the top); for W > 1, where those
+       searches would stride across lanes (about 15 % of a call at nz = 100), the passes
+       also keep the layer where each position's best was found, with the same tie rules,
+       and the merge takes it. Both give the same layer (fuzz_columns holds the lanes to
+       segremix_step bit for bit), so every lane gets what W = 1 gives. */
     double acc[SEGREMIX__B * SEGREMIX__MAXW], Eb[SEGREMIX__B * SEGREMIX__MAXW];
     double Tb[SEGREMIX__B * SEGREMIX__MAXW], kb[SEGREMIX__B * SEGREMIX__MAXW];
     double vx[SEGREMIX__B * SEGREMIX__MAXW], vn[SEGREMIX__B * SEGREMIX__MAXW];
     double hv[SEGREMIX__B * SEGREMIX__MAXW], lv[SEGREMIX__B * SEGREMIX__MAXW];
+    double ix[SEGREMIX__B * SEGREMIX__MAXW], in[SEGREMIX__B * SEGREMIX__MAXW];
     size_t i, j;
     int l;
     for (j = 0; j < bw; j++) {
@@ -2220,6 +2226,7 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
         vn[j] = 2.0;
         hv[j] = 0.0;
         lv[j] = 1.0;
+        ix[j] = in[j] = -1.0;
         kb[j] = (double)(j / w);
     }
     for (i = 0; i < n; i += bw) {
@@ -2249,6 +2256,10 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
             double lim = e < 0.0 ? hi : ve, ref = e < 0.0 ? ve : lo;
             double a = ve <= lo && v < 1.0 ? v : 0.0;     /* the largest layer below 1 */
             double b = lim <= ref && v >= Tb[j] ? v : 2.0; /* the smallest >= T */
+            if (W > 1) {
+                ix[j] = a > vx[j] ? kd : ix[j];  /* (a lower layer keeps a tie) */
+                in[j] = b <= vn[j] ? kd : in[j]; /* (a higher layer takes a tie) */
+            }
             vx[j] = a > vx[j] ? a : vx[j];
             vn[j] = b < vn[j] ? b : vn[j];
             hv[j] = v > hv[j] ? v : hv[j]; /* (as doubles, GCC keeps these in registers) */
@@ -2258,29 +2269,35 @@ SEGREMIX__INLINE void segremix__k_finish(const int W, int nz, double *X, const d
     for (l = 0; l < W; l++) {
         size_t q;
         double E = Eb[l], bx = vx[l], bn = vn[l], bh = hv[l], bl = lv[l], *x = X + l;
+        double kxd = ix[l], knd = in[l];
         int k, kx = -1, kn = -1;
         if (!(fin >> l & 1u)) continue;
         for (q = w + (size_t)l; q < bw; q += w) {
-            bx = vx[q] > bx ? vx[q] : bx;
-            bn = vn[q] < bn ? vn[q] : bn;
+            if (vx[q] > bx || (vx[q] == bx && ix[q] < kxd)) bx = vx[q], kxd = ix[q];
+            if (vn[q] < bn || (vn[q] == bn && in[q] > knd)) bn = vn[q], knd = in[q];
             bh = hv[q] > bh ? hv[q] : bh;
             bl = lv[q] < bl ? lv[q] : bl;
         }
-        /* the lowest layer holding the largest value, the highest holding the smallest */
-        if (E > 0.0 && bx > 0.0)
-            for (k = 0; k < nz; k++)
-                if (x[(size_t)k * w] == bx && (k == 0 || bx + E <= x[(size_t)(k - 1) * w])) {
-                    kx = k;
-                    break;
-                }
-        if (E != 0.0 && bn < 2.0)
-            for (k = nz - 1; k >= 0; k--)
-                if (x[(size_t)k * w] == bn &&
-                    (E < 0.0 ? k == nz - 1 || x[(size_t)(k + 1) * w] <= bn + E
-                             : k == 0 || bn + E <= x[(size_t)(k - 1) * w])) {
-                    kn = k;
-                    break;
-                }
+        /* the lowest layer holding the largest value, the highest holding the smallest
+           (a largest of 0 is no value found, a smallest of 2 neither; E == 0 gives none) */
+        if (W > 1) {
+            if (E > 0.0 && bx > 0.0) kx = (int)kxd;
+            if (E != 0.0 && bn < 2.0) kn = (int)knd;
+        } else {
+            if (E > 0.0 && bx > 0.0)
+                for (k = 0; k < nz; k++)
+                    if (x[k] == bx && (k == 0 || bx + E <= x[k - 1])) {
+                        kx = k;
+                        break;
+                    }
+            if (E != 0.0 && bn < 2.0)
+                for (k = nz - 1; k >= 0; k--)
+                    if (x[k] == bn && (E < 0.0 ? k == nz - 1 || x[k + 1] <= bn + E
+                                               : k == 0 || bn + E <= x[k - 1])) {
+                        kn = k;
+                        break;
+                    }
+        }
         /* outside [0, 1] as doubles: the updates never make -0 (a zero comes back as +0)
            or a NaN from finite data, so this is the bit test of segremix__outside */
         segremix__give_back(nz, x, W, E, kx, kn, bh > 1.0 || bl < 0.0 ? (uint64_t)1 << 63 : 0);

@@ -4972,7 +4972,10 @@ SEGREMIX__PRECISE_END
                          solve forming its pivots' products itself; capped fronts at D = 0
                          come back as steps; segremix_step_var's D = 0 equilibrium is the
                          sharp state, with D = 0 on some faces the regions fill from the
-                         base, and a closed face stays closed on the coarse grid. The
+                         base, and a closed face stays closed on the coarse grid; an
+                         optimising GCC unit builds the implementation at -O2
+                         (SEGREMIX_KEEP_OPT_LEVEL keeps its level; -O3 ran it up to 1.8x
+                         slower); step_columns finishes its early lanes in one pass. The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

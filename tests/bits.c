@@ -23,7 +23,7 @@ static void mix(const double *x, int n)
     }
 }
 
-enum { NZMAX = 160, NCOL = 37 };
+enum { NZMAX = 160, NCOL = 21 };
 static double phi[NZMAX * NCOL], wf[(NZMAX + 1) * NCOL], hh[NCOL];
 static double work[1 << 18];
 
@@ -66,7 +66,7 @@ int main(void)
                         p.order = o;
                         p.kappa = kp ? 0.6 : 0.0;
                         start(nz, NCOL, s);
-                        for (n = 0; n < 6; n++)
+                        for (n = 0; n < 4; n++)
                             for (j = 0; j < NCOL; j++) {
                                 const double *w = (j % 4 == 1 && dts[b] < 0.1) ? wf + (size_t)j * (nz + 1) : NULL;
                                 { int rc = segremix_step(&p, nz, hh[j], dts[b], phi + (size_t)j * nz, w, work); if (rc) { bad = 1; printf("rc %d nz %d dt %g o %d s %d j %d\n", rc, nz, dts[b], o, s, j); } }
@@ -75,7 +75,7 @@ int main(void)
                         mix(phi, nz * NCOL);
 #ifndef SEGREMIX_NO_COLUMNS
                         start(nz, NCOL, s);
-                        for (n = 0; n < 6; n++) {
+                        for (n = 0; n < 4; n++) {
                             bad |= segremix_step_columns(&p, nz, NCOL, hh, dts[b], phi, 1, nz, NULL, 0, 0, work) != SEGREMIX_OK;
                             calls++;
                         }

@@ -5,7 +5,9 @@
 #   make matrix     compile matrix: gcc/clang x C99/C11/C++11/C++17 x -O0/-O3 -march=native x
 #                   each configuration macro on and off (and all off together), strict warnings,
 #                   two units linked, the header included three times in one (tests/matrix/unit_a.c);
-#                   each configuration is run
+#                   each configuration is run (128 of them; CI runs 84: .ci/run leaves out C11,
+#                   which compiles the header exactly as C99 does, and STATIC alone, which
+#                   "all" includes, to stay within its 15 minutes)
 #   make fuzz       libFuzzer harness tests/fuzz/fuzz_step.c for FUZZ_SECONDS (default 60)
 #   make fastmath   one-file -O3 -ffast-math hosts (gcc, clang, g++, clang++) with their checks;
 #                   SEGREMIX_ALLOW_FAST_MATH and the #error where precise mode is impossible
@@ -70,9 +72,9 @@ valgrind: $(VALGRIND_LOGS)
 
 # ---- compile matrix ----
 MX_CCS  := gcc clang
-MX_STDS := c99 c11 cxx11 cxx17
+MX_STDS ?= c99 c11 cxx11 cxx17
 MX_OPTS := O0 O3
-MX_MACS := none NO_EXACT NO_ORDER2 NO_COLUMNS NO_HOST NO_VAR STATIC all
+MX_MACS ?= none NO_EXACT NO_ORDER2 NO_COLUMNS NO_HOST NO_VAR STATIC all
 MX_CC_gcc_c99     := gcc -std=c99 -Wstrict-prototypes
 MX_CC_gcc_c11     := gcc -std=c11 -Wstrict-prototypes
 MX_CC_gcc_cxx11   := g++ -std=c++11 -x c++

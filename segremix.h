@@ -4911,12 +4911,12 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                and is not used again); the last stretch finishes every lane */
             for (n = 0; n < nmax;) {
                 int nn = nmax;
+                unsigned fin = 0; /* the lanes that finish after this stretch */
                 for (i = 0; i < nb; i++)
                     if (ns[lane[i]] > n && ns[lane[i]] < nn) nn = ns[lane[i]];
-                unsigned fin = 0;
                 for (i = 0; i < nb; i++)
                     if (ns[lane[i]] == nn) fin |= 1u << i;
-                if (nn == nmax) fin = (1u << SEGREMIX__W) - 1u; /* (spare lanes too) */
+                if (nn == nmax) fin = ~0u; /* every lane, the spare ones too */
                 sub(nz, nn - n, CB, p->kappa, ps, p->S > 0.0, p->D > 0.0, X, G, Q, INV, ERR, fin);
                 if (nn < nmax)
                     for (i = 0; i < nb; i++)

@@ -20,3 +20,4 @@ $(foreach b,$(BITS_BUILDS),$(eval $(call bits_rule,$(b))))
 $(BUILD)/bits/test_bits: tests/bits_check.sh $(foreach b,$(BITS_BUILDS),$(BUILD)/bits/$(b))
 	cp $< $@ && chmod +x $@
 TEST_BINS += $(BUILD)/bits/test_bits
+$(LOG)/bits/test_bits.log: TEST_ARGS := $(BITS_BUILDS)

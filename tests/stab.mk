@@ -54,7 +54,8 @@ asan: $(ASAN_LOGS)
 # test_extreme 10 s, test_meanflux > 7 min (its long-double reference quadrature), the rest
 # <= 4 s. The default leaves out the slow ones (test_meanflux runs under ASan) to keep CI
 # under its limit; `make valgrind VALGRIND_SKIP= VALGRIND_CHECKS=all` runs everything (~6 min).
-# CI (.ci/run) also leaves out test_kappa (62 s under valgrind on a Zen 3 machine; ASan runs it).
+# CI (.ci/run) also leaves out test_kappa and check_stability (62 and 55 s under valgrind on a
+# Zen 3 machine; ASan runs both).
 VALGRIND_CHECKS ?= check_longrun check_stability
 VALGRIND_SKIP ?= test_exact test_meanflux
 VALGRIND_CHECK_SRC := $(if $(filter all,$(VALGRIND_CHECKS)),$(CHECK_SRC),$(filter $(patsubst %,tests/%.c,$(VALGRIND_CHECKS)),$(CHECK_SRC)))

@@ -109,7 +109,7 @@
      SEGREMIX_KEEP_OPT_LEVEL  with GCC, compile the implementation at the unit's -O level;
                               by default an optimising unit (-O1, -O3, ...; not -Os) builds
                               it at -O2, the level its passes are written for (-O3 ran the
-                              step 1.4-1.8x slower): the same bits either way
+                              step 1.5-1.9x slower, make bench-optlevel): the same bits
      SEGREMIX_ALLOW_FAST_MATH in a -ffast-math unit, build the implementation under the
                               unit's own flags instead of in precise mode (or on a compiler
                               that has no precise mode, instead of the #error): the input
@@ -861,8 +861,8 @@ SEGREMIX__PRECISE_BEGIN
 #if defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && !defined(SEGREMIX_KEEP_OPT_LEVEL)
 /* The kernel's passes are written for -O2's vectoriser (fixed-count inner loops over
    blocks of layers). -O3 re-plans them (unroll-and-jam fuses a pass's outer loop into its
-   inner one, and more): gcc 12 -O3 -march=native ran segremix_step 1.4-1.8x slower than
-   -O2 on a znver3 machine (nz = 20 and 100, measured side by side in one process). So an
+   inner one, and more): gcc 12 -O3 -march=native ran segremix_step 1.5-1.9x slower than
+   -O2 on a znver3 machine (nz = 20 and 100, side by side: make bench-optlevel). So an
    optimising GCC build compiles the implementation at -O2 (the same bits: no
    floating-point option depends on the level). SEGREMIX_KEEP_OPT_LEVEL keeps the unit's. */
 #pragma GCC optimize("O2")
@@ -4974,7 +4974,7 @@ SEGREMIX__PRECISE_END
                          sharp state, with D = 0 on some faces the regions fill from the
                          base, and a closed face stays closed on the coarse grid; an
                          optimising GCC unit builds the implementation at -O2
-                         (SEGREMIX_KEEP_OPT_LEVEL keeps its level; -O3 ran it up to 1.8x
+                         (SEGREMIX_KEEP_OPT_LEVEL keeps its level; -O3 ran it up to 1.9x
                          slower); step_columns finishes its early lanes in one pass. The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;

@@ -26,3 +26,16 @@ $(BUILD)/bench/parts: tests/bench/parts.c $(HDR)
 .PHONY: bench-parts
 bench-parts: $(BUILD)/bench/parts
 	./$(BUILD)/bench/parts
+
+# the implementation's optimisation level under gcc: -O2, -O3 -march=native (built at -O2 by
+# the header's pragma) and the same with SEGREMIX_KEEP_OPT_LEVEL (its own -O3), side by side
+OPTL_UNIT := tests/bench/optlevel_unit.c
+$(BUILD)/bench/optlevel: tests/bench/optlevel.c $(OPTL_UNIT) $(HDR)
+	@mkdir -p $(@D)
+	gcc -std=c99 -O2 $(WARN) -I. -DNAME=step_o2 -c $(OPTL_UNIT) -o $(BUILD)/bench/optl_o2.o
+	gcc -std=c99 -O3 -march=native $(WARN) -I. -DNAME=step_o3n -c $(OPTL_UNIT) -o $(BUILD)/bench/optl_o3n.o
+	gcc -std=c99 -O3 -march=native -DSEGREMIX_KEEP_OPT_LEVEL $(WARN) -I. -DNAME=step_o3n_keep -c $(OPTL_UNIT) -o $(BUILD)/bench/optl_keep.o
+	gcc -std=c99 -O2 $(WARN) $< $(BUILD)/bench/optl_o2.o $(BUILD)/bench/optl_o3n.o $(BUILD)/bench/optl_keep.o -o $@ $(LDLIBS)
+.PHONY: bench-optlevel
+bench-optlevel: $(BUILD)/bench/optlevel
+	./$(BUILD)/bench/optlevel

@@ -719,7 +719,11 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    fixed composite 12-point
    Gauss-Legendre rule in x = |zeta - c|/z0 on each side of c (at most 96 nodes, 120 for
    BAGNOLD), with the surface panel mapped for BAGNOLD's (1-zeta)^{3/2}. No iteration.
-   kappa > 0 (kappa == 0 takes the path above unchanged): the centre has a closed form in the
+   kappa > 0 (kappa == 0 takes the path above unchanged): where the layer lies well inside
+   the column (the logit of phi beyond +-36 at base and surface, z0/(1 - kappa) <=
+   (1 - phibar)/28), Sommerfeld's series about phibar itself, whose moments follow from the
+   steady state's closed-form cumulants (LINEAR: F = G(phibar) + (pi^2/3)(1-alpha) z0^2/(1 -
+   kappa), dF = g(phibar); BAGNOLD: to z0^14 at most). Elsewhere the centre has a closed form in the
    logit x of phi (omk e^{x_base} = expm1(omk phibar/z0)/(1 - e^{-(1-phibar)/z0}), omk =
    1 - kappa, x_base - x_surface = (1 - kappa phibar)/z0), and the same panels run in |x| on
    each side of phi = 1/2 with the nodes' zeta from G(x) (one log a node), below it also
@@ -4533,6 +4537,81 @@ static int segremix__mf_linear_sliver(double alpha, double z0, double kappa, dou
     return 1;
 }
 
+/* Sommerfeld's expansion with kappa > 0, where the layer lies well inside the column. By parts
+   F = Gam(1) phi_t + int Gam(zeta(phi)) dphi (Gam = int_0 g), and with the tails dropped (phi at
+   the surface and 1 - phi at the base below e^-36) F = E[Gam(phibar - z0 V)] with phi uniform
+   on (0,1) and V = psi(phi) - E psi, psi = ln phi - ln(1 - phi)/omk + kr ln(1 - kappa phi) the
+   steady state's zeta(phi) (dzeta/dphi = -z0/(phi (1 - phi)(1 - kappa phi))); its mean point
+   is phibar itself. V's cumulants are closed: k_1 = 0 and, with om = 1/(1 - kappa),
+       k_n = (n-1)! zeta(n) [(-1)^n + om^n - (kappa om)^n]      (n >= 2),
+   i.e. E e^{sV} ~ Gamma(1+s) Gamma(1-om s)/Gamma(1-kappa om s) (kappa = 0: the logistic's
+   2 (n-1)! zeta(n), n even; checked against quadrature of the moments to 7 digits, n <= 12,
+   and here by tests/test_meanflux.c's reference). With M_n = r^n E[V^n]/n!, r = z0/(1-phibar),
+   from A_j = r^j k_j/j! by M_n = sum_j (j/n) A_j M_{n-j}, Taylor's series of Gam about phibar:
+     LINEAR  (Gam quadratic, exact): F = Gam(phibar) + (1 - alpha) z0^2 (pi^2/3) om, dF = g(phibar);
+     BAGNOLD (Gam'' = (5/2) y^{1/2}, y = 1 - phibar): F = Gam + (5/2) y^{5/2} sum_n P_n M_n,
+             dF = g - (5/2) y^{3/2} sum_n P_{n+1} M_n, P_n = prod_{j<n-2} (1/2 - j), n = 2..14.
+   The series is asymptotic (P_n M_n ~ (n-3)! (r om)^n): with r om <= 1/28 the first term left
+   out, n = 15, is below 3e-14 in F and 2e-13 in dF. The tails cost at most z0 om e^-36 x_b
+   (the mean point's shift). Returns 0 where these bounds do not hold. */
+static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, double phibar,
+                               double xb, double xt, double *F, double *dF)
+{
+    static const double zn[13] = { /* zeta(n)/n, n = 2..14 */
+        0.82246703342411321824, 0.40068563438653142847, 0.27058080842778454788,
+        0.20738555102867398527, 0.16955717699740818995, 0.14404989676884611812,
+        0.12550966952474304242, 0.11133426586956469049, 0.10009945751278180853,
+        0.090954017145829042233, 0.083353840546109004025, 0.076932516411352191473,
+        0.071432946295361336059};
+    static const double pn[14] = { /* P_n, n = 2..15 */
+        1.0, 0.5, -0.25, 0.375, -0.9375, 3.28125, -14.765625, 81.2109375, -527.87109375,
+        3959.033203125, -33651.7822265625, 319691.93115234375, -3356765.277099609375,
+        38602800.6866455078125};
+    static const double segremix__mf_inv[15] = {0.0, 1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6,
+        1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14};
+    double om = 1.0 / (1.0 - kappa), y = 1.0 - phibar, r, ro, A[15], M[15], sf = 0.0, sd = 0.0, sq;
+    double kp = 1.0, gs = 1.0, rp, rop;
+    int n, j, N;
+    if (!(xb >= 36.0 && xt <= -36.0 && z0 * om <= y / 28.0)) return 0;
+    if (kind == SEGREMIX_PROFILE_LINEAR) {
+        *F = segremix__mf_G(kind, alpha, phibar) + (1.0 - alpha) * z0 * z0 * 3.2898681336964529 * om;
+        *dF = segremix__mf_g(kind, alpha, phibar);
+        return 1;
+    }
+    r = z0 / y;
+    ro = r * om;
+    /* A_n = zeta(n)/n [(-r)^n + r (r om)^{n-1} (1 + kappa + .. + kappa^{n-1})]: om^n - (kappa om)^n
+       as om^{n-1} times the geometric sum, which does not cancel as kappa -> 1. Terms to
+       n = N only, N the first at which the next term's bound in dF, 5 |P_{N+2}| r (r om)^N
+       (|M_n| <= 2 r (r om)^{n-1}: E[V^n]/n! <= 2 om^{n-1}, by the cumulants above for kappa
+       from 0 to 1 - 1e-12, n <= 16), is below 1e-17: N = 14 only near r om = 1/28 */
+    rp = r;
+    rop = 1.0;
+    for (N = 2;; N++) {
+        kp *= kappa;
+        gs += kp;
+        rp *= r;
+        rop *= ro;
+        A[N] = zn[N - 2] * ((N & 1 ? -rp : rp) + r * rop * gs);
+        if (N == 14 || (N >= 3 && 5.0 * SEGREMIX_FABS(pn[N]) * (r * rop * ro) <= 1e-17)) break;
+    }
+    M[0] = 1.0;
+    M[1] = 0.0;
+    for (n = 2; n <= N; n++) {
+        double m = 0.0;
+        for (j = 2; j <= n; j++) m += (double)j * A[j] * M[n - j];
+        M[n] = m * segremix__mf_inv[n];
+    }
+    for (n = N; n >= 2; n--) {
+        sf += pn[n - 2] * M[n];
+        sd += pn[n - 1] * M[n];
+    }
+    sq = SEGREMIX_SQRT(y);
+    *F = (5.0 / 3.0) * phibar - (2.0 / 3.0) * (1.0 - y * y * sq) + 2.5 * y * y * sq * sf;
+    *dF = (5.0 / 3.0) * (1.0 - y * sq) - 2.5 * y * sq * sd;
+    return 1;
+}
+
 /* F and dF for 0 < kappa < 1, 0 < phibar < 1, z0 in [SHARP, UNIFORM), a = phibar/z0 >= 1e-300 */
 static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, double phibar,
                                double *F, double *dF)
@@ -4560,6 +4639,7 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
        (kappa near 1 and phibar near 1 leave 1e-4 of it, and 1e-12 of 1e-4 would be lost) */
     dl = (phibar > 0.5 ? omk + kappa * (1.0 - phibar) : 1.0 - kappa * phibar) / z0;
     xt = xb - dl;
+    if (segremix__mf_somm_k(kind, alpha, z0, kappa, phibar, xb, xt, F, dF)) return;
     if (kind == SEGREMIX_PROFILE_LINEAR &&
         ((z0 < 1.0 && segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF)) ||
          segremix__mf_linear_sliver(alpha, z0, kappa, phibar, xb, dl, F, dF)))

@@ -482,6 +482,44 @@ static void test_kappa_reference(int full)
     if (full) printf("kappa reference: max |int phi - phibar| = %.2Le (corrected to first order)\n", mworst);
 }
 
+/* kappa > 0, the layer well inside the column (segremix__mf_somm_k, Sommerfeld's series with
+   the moments from V's closed-form cumulants): against kreference on both sides of each of
+   its three limits, z0 (1 - kappa)^-1 <= (1 - phibar)/28 (the series), the base's logit
+   x_b >= 36 and the surface's x_t <= -36 (the tails), with z0 at 0.97 .. 1.03 of each
+   limit's estimate; so the rule is accurate up to its edges and hands over without a jump
+   (both sides within the tolerance of the same reference). The short run takes kappa 0.3 and
+   0.99 (every kappa with --full). */
+static void test_kappa_somm(int full)
+{
+    const double ph[] = {0.05, 0.2, 0.5, 0.7, 0.9, 0.99}, fac[] = {0.97, 0.995, 1.005, 1.03};
+    int q, k, i, l, f, used = 0;
+    for (q = 1; q < NKAP + full; q++) {
+        double kap = kappas[q], omk = 1.0 - kap, ts = -log1p(-kap);
+        if (!full && q != 1 && q != 4) continue;
+        for (i = 0; i < 6; i++) {
+            double lim[3];
+            lim[0] = (1.0 - ph[i]) * omk / 28.0;
+            lim[1] = ts < 35.0 ? omk * ph[i] / (36.0 - ts) : 0.0;
+            lim[2] = (1.0 - ph[i]) / (36.0 + ts);
+            for (l = 0; l < 3; l++)
+                for (f = 0; f < 4; f++)
+                    for (k = 0; k < 2; k++) {
+                        int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR;
+                        double z0 = lim[l] * fac[f], F = -1.0, dF = -1.0;
+                        ld Fr, dFr, me;
+                        if (!(z0 > 0.0)) continue;
+                        used++;
+                        CHECK(callk(kind, 0.3, z0, kap, ph[i], &F, &dF) == SEGREMIX_OK, "somm rc");
+                        kreference(kind, 0.3, z0, kap, ph[i], &Fr, &dFr, &me);
+                        CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 1e-9,
+                              "kappa %g %s Sommerfeld edge %d z0=%.17g phibar=%g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+                              kap, k ? "bagnold" : "linear", l, z0, ph[i], F, Fr, dF, dFr);
+                    }
+        }
+    }
+    CHECK(used >= 200, "somm edges: %d points", used);
+}
+
 /* kappa > 0: the limits (S = 0, z0 -> Inf, D = 0 and z0 -> 0 as for kappa = 0, phibar 0
    and 1), dF against a central difference of kreference, F non-decreasing in phibar,
    tiny kappa continuous with kappa = 0, and kappa outside [0, 1) refused */
@@ -812,6 +850,7 @@ int main(int argc, char **argv)
     ref_nodes();
     test_reference(full);
     test_kappa_reference(full);
+    test_kappa_somm(full);
     test_kappa_more();
     test_random_points(full);
     test_random_monotone(full);

@@ -739,12 +739,12 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    0.89, 0.99, 0.9999) at most 1.2e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
    5.5e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2; means over phibar and bands of z0, and the dearest
-   single call of a grid, as ranges over runs): PLUG 6 ns; LINEAR 12-160 ns, 195-254 ns at
-   most a call; BAGNOLD 24-296 ns, 475-609 ns at most (z0 ~ 0.02: both sides' panels;
-   docs/integration.md section 10). kappa > 0: LINEAR 56-232 ns, 256-324 ns at most a call
-   (z0 ~ 1); BAGNOLD 254-1612 ns, up to 2400 ns a call, over the 300 ns aimed for below
-   z0 = 1 (a log per node near the centre; the panels below the centre double when
-   kappa > 0.63).
+   single call of a grid; docs/integration.md section 10): PLUG 9 ns; LINEAR 16-273 ns, at
+   most 330-450 ns a call (z0 ~ 1); BAGNOLD 32-455 ns, 830-970 ns at most (z0 ~ 0.02: both
+   sides' panels). kappa > 0: LINEAR 41-270 ns; BAGNOLD 89-292 ns where z0 < 1e-3 and kappa
+   <= 0.9 (the series), 330-1570 ns elsewhere and up to 4.5 us a call (the panels: a log a
+   node near the centre, twice the panels below it when kappa > 0.63), over the 300 ns aimed
+   for.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -5055,7 +5055,9 @@ SEGREMIX__PRECISE_END
                          base, and a closed face stays closed on the coarse grid; an
                          optimising GCC unit builds the implementation at -O2
                          (SEGREMIX_KEEP_OPT_LEVEL keeps its level; -O3 ran it up to 1.9x
-                         slower); step_columns finishes its early lanes in one pass. The
+                         slower); step_columns finishes its early lanes in one pass;
+                         segremix_mean_flux with kappa > 0 takes Sommerfeld's series
+                         where the layer lies well inside (closed-form cumulants). The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

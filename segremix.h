@@ -4567,8 +4567,8 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
         1.0, 0.5, -0.25, 0.375, -0.9375, 3.28125, -14.765625, 81.2109375, -527.87109375,
         3959.033203125, -33651.7822265625, 319691.93115234375, -3356765.277099609375,
         38602800.6866455078125};
-    static const double segremix__mf_inv[15] = {0.0, 1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6,
-        1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14};
+    static const double inv[15] = {0.0, 1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6,
+        1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14}; /* 1/n */
     double om = 1.0 / (1.0 - kappa), y = 1.0 - phibar, r, ro, A[15], M[15], sf = 0.0, sd = 0.0, sq;
     double kp = 1.0, gs = 1.0, rp, rop;
     int n, j, N;
@@ -4600,7 +4600,7 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
     for (n = 2; n <= N; n++) {
         double m = 0.0;
         for (j = 2; j <= n; j++) m += (double)j * A[j] * M[n - j];
-        M[n] = m * segremix__mf_inv[n];
+        M[n] = m * inv[n];
     }
     for (n = N; n >= 2; n--) {
         sf += pn[n - 2] * M[n];

@@ -4036,8 +4036,11 @@ static double segremix__mf_g(int kind, double alpha, double z)
 {
     if (kind == SEGREMIX_PROFILE_LINEAR) return alpha + 2.0 * (1.0 - alpha) * z;
     if (kind == SEGREMIX_PROFILE_BAGNOLD) {
-        double y = segremix__max(0.0, 1.0 - z);
-        return (5.0 / 3.0) * (1.0 - y * SEGREMIX_SQRT(y));
+        /* 1 - y^{3/2} = (1 - y)(1 + y + y^2)/(1 + y^{3/2}) with 1 - y = z itself: no
+           cancellation near the base, where 1 - y sqrt(y) lost all of g (the fuzzer found
+           dF = -8e-110 at phibar = 1e-17) */
+        double zz = segremix__min(1.0, segremix__max(0.0, z)), y = 1.0 - zz;
+        return (5.0 / 3.0) * zz * (1.0 + y + y * y) / (1.0 + y * SEGREMIX_SQRT(y));
     }
     return 1.0;
 }
@@ -4453,10 +4456,12 @@ static double segremix__sigmoid(double x)
    softplus(-|L|) and Li2(-e^-|L|) only. What is left still cancels where omk is small and
    the column rich in fines, and where z0 is large (M1 = phibar/2 + O(1/z0) from terms of
    z0's size): the terms' size T (with both Li2 parts, whose own roundings the difference
-   keeps) bounds the rounding to a few T eps, and above T = 16 the call returns 0 for
+   keeps) bounds the rounding to a few T eps, and above T = 8 the call returns 0 for
    another rule to take it (as where dF would cancel; at T = 64 F moved by 1e-13 against
-   phibar at kappa = 1 - 1e-15, not monotone). Measured over phibar in (0,1): the form takes
-   every call to z0 = 0.05 (kappa <= 0.9: to 0.5; kappa <= 0.3: to 1); it is tried for
+   phibar at kappa = 1 - 1e-15, at T = 16 by 3.4e-14 at kappa = 1 - 3.8e-15, z0 = 2e-13,
+   phibar = 1 - 1.1e-15: found by tests/fuzz/fuzz_meanflux.c; not monotone). Measured over
+   999 phibar in (0,1): the form takes every call to z0 = 0.11 (kappa = 0.99), 0.63
+   (kappa = 0.9) and 1 (kappa <= 0.3); it is tried for
    z0 < 1 only (past it segremix__mf_linear_sliver, the column at most 1 wide in x). Errors (test_meanflux
    --full, with the rules that take over) at most 1.2e-14 in F, 2.4e-13 in dF. */
 static int segremix__mf_linear_k(double alpha, double z0, double kappa, double phibar, double xb,
@@ -4466,7 +4471,7 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     double sb, st, lb, lt, r1, r2, r3;
     double sgn, ref, pb, pt, eb = segremix__mf_eabs(Lb), et = segremix__mf_eabs(Lt);
     /* |Li2(-e)| >= 3e/4 on [0, 1]: where the Li2 parts alone exceed T's bound, no more */
-    if (!(z0 * zk * 0.75 * (eb + et) <= 16.0)) return 0;
+    if (!(z0 * zk * 0.75 * (eb + et) <= 8.0)) return 0;
     segremix__mf_ltail(Lb, eb, &sb, &lb);
     segremix__mf_ltail(Lt, et, &st, &lt);
     r1 = zk * st;
@@ -4481,7 +4486,7 @@ static int segremix__mf_linear_k(double alpha, double z0, double kappa, double p
     R = r2 + r3 - r1;
     T = segremix__max(segremix__max(SEGREMIX_FABS(r1), z0 * zk * (SEGREMIX_FABS(lt) + SEGREMIX_FABS(lb))),
                       segremix__max(r3, P));
-    if (!(T <= 16.0)) return 0;
+    if (!(T <= 8.0)) return 0;
     /* phi_b, phi_t as 1 - sigma(-x) where phibar > 1/2 (1 - phibar exact there) */
     sgn = phibar <= 0.5 ? 1.0 : -1.0;
     ref = phibar <= 0.5 ? phibar : 1.0 - phibar;
@@ -4608,7 +4613,7 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
     }
     sq = SEGREMIX_SQRT(y);
     *F = (5.0 / 3.0) * phibar - (2.0 / 3.0) * (1.0 - y * y * sq) + 2.5 * y * y * sq * sf;
-    *dF = (5.0 / 3.0) * (1.0 - y * sq) - 2.5 * y * sq * sd;
+    *dF = (5.0 / 3.0) * phibar * (1.0 + y + y * y) / (1.0 + y * sq) - 2.5 * y * sq * sd; /* as mf_g */
     return 1;
 }
 

@@ -120,29 +120,40 @@ matrix:
 
 # ---- libFuzzer ----
 # fuzz_step: one column, every guarantee; fuzz_columns: segremix_step_columns against
-# segremix_step bit for bit (FUZZ_COLUMNS_SECONDS, default half of FUZZ_SECONDS); the two
-# run side by side (two cores), so the stage takes FUZZ_SECONDS.
+# segremix_step bit for bit (FUZZ_COLUMNS_SECONDS, default half of FUZZ_SECONDS), then
+# fuzz_meanflux: segremix_mean_flux's bounds, sign and monotonicity (the other half); those
+# two run one after the other beside fuzz_step (two cores), so the stage takes FUZZ_SECONDS.
 FUZZ_COLUMNS_SECONDS ?= $(shell echo $$(( $(FUZZ_SECONDS) / 2 )))
+FUZZ_MEANFLUX_SECONDS ?= $(shell echo $$(( $(FUZZ_SECONDS) - $(FUZZ_COLUMNS_SECONDS) )))
 $(BUILD)/fuzz/fuzz_step: tests/fuzz/fuzz_step.c $(HDR) tests/stab_common.h
 	@mkdir -p $(@D)
 	clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(WARN) -I. $< -o $@ $(LDLIBS)
 $(BUILD)/fuzz/fuzz_columns: tests/fuzz/fuzz_columns.c $(HDR)
 	@mkdir -p $(@D)
 	clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(WARN) -I. $< -o $@ $(LDLIBS)
-fuzz: $(BUILD)/fuzz/fuzz_step $(BUILD)/fuzz/fuzz_columns
-	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/corpus_columns
+$(BUILD)/fuzz/fuzz_meanflux: tests/fuzz/fuzz_meanflux.c $(HDR)
+	@mkdir -p $(@D)
+	clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(WARN) -I. $< -o $@ $(LDLIBS)
+fuzz: $(BUILD)/fuzz/fuzz_step $(BUILD)/fuzz/fuzz_columns $(BUILD)/fuzz/fuzz_meanflux
+	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/corpus_columns $(BUILD)/fuzz/corpus_meanflux
 	@cp -n tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/ 2>/dev/null || true
 	@cp -n tests/fuzz/corpus_columns/* $(BUILD)/fuzz/corpus_columns/ 2>/dev/null || true
-	@p=0; f=0; \
-	$(BUILD)/fuzz/fuzz_columns -max_total_time=$(FUZZ_COLUMNS_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/columns- \
-	  $(BUILD)/fuzz/corpus_columns > $(BUILD)/fuzz/log_columns 2>&1 & cpid=$$!; \
+	@cp -n tests/fuzz/corpus_meanflux/* $(BUILD)/fuzz/corpus_meanflux/ 2>/dev/null || true
+	@p=0; f=0; rm -f $(BUILD)/fuzz/rc_columns $(BUILD)/fuzz/rc_meanflux; \
+	( $(BUILD)/fuzz/fuzz_columns -max_total_time=$(FUZZ_COLUMNS_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/columns- \
+	  $(BUILD)/fuzz/corpus_columns > $(BUILD)/fuzz/log_columns 2>&1; echo $$? > $(BUILD)/fuzz/rc_columns; \
+	  $(BUILD)/fuzz/fuzz_meanflux -max_total_time=$(FUZZ_MEANFLUX_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/meanflux- \
+	  $(BUILD)/fuzz/corpus_meanflux > $(BUILD)/fuzz/log_meanflux 2>&1; echo $$? > $(BUILD)/fuzz/rc_meanflux ) & cpid=$$!; \
 	$(BUILD)/fuzz/fuzz_step -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
 	  $(BUILD)/fuzz/corpus > $(BUILD)/fuzz/log 2>&1; rc=$$?; \
 	  grep -E 'stat::number_of_executed_units|stat::average_exec_per_sec|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log | head -20; \
 	  if [ $$rc -eq 0 ]; then p=$$((p+1)); echo "  ok fuzz_step"; else tail -30 $(BUILD)/fuzz/log; f=$$((f+1)); echo "FAIL fuzz_step"; fi; \
-	wait $$cpid; rc=$$?; \
-	  grep -E 'stat::number_of_executed_units|Done|ERROR|FAIL|SUMMARY' $(BUILD)/fuzz/log_columns | head -20; \
-	  if [ $$rc -eq 0 ]; then p=$$((p+1)); echo "  ok fuzz_columns"; else tail -30 $(BUILD)/fuzz/log_columns; f=$$((f+1)); echo "FAIL fuzz_columns"; fi; \
+	wait $$cpid; \
+	for t in columns meanflux; do \
+	  rc=$$(cat $(BUILD)/fuzz/rc_$$t 2>/dev/null || echo 1); \
+	  grep -E 'stat::number_of_executed_units|Done|ERROR|FAIL|SUMMARY|F falls|dF' $(BUILD)/fuzz/log_$$t | head -20; \
+	  if [ "$$rc" -eq 0 ]; then p=$$((p+1)); echo "  ok fuzz_$$t"; else tail -30 $(BUILD)/fuzz/log_$$t; f=$$((f+1)); echo "FAIL fuzz_$$t"; fi; \
+	done; \
 	  echo "fuzz: $$p passed, $$f failed"; [ $$f -eq 0 ]
 
 # ---- -ffast-math ----

@@ -520,6 +520,30 @@ static void test_kappa_somm(int full)
     CHECK(used >= 200, "somm edges: %d points", used);
 }
 
+/* Near the base, where u/ubar -> 0: dF >= 0 and G(phibar) <= F <= phibar for phibar down to
+   1e-300 and z0 far below it (Sommerfeld's forms, kappa = 0 and > 0). BAGNOLD's g was
+   (5/3)(1 - y sqrt(y)), y = 1 - phibar, which loses all of g below phibar ~ 1e-16: dF came
+   out -8e-110 at phibar = 1e-17, kappa = 0.5, z0 = 1.4e-55 (tests/fuzz/fuzz_meanflux.c). */
+static void test_tiny_phibar(void)
+{
+    const double ph[] = {1e-300, 1e-100, 1e-30, 1e-17, 1e-14, 1e-10, 1e-6};
+    const double z0s[] = {1e-250, 1e-120, 1e-55, 1e-33, 1e-20, 1e-12, 1e-9};
+    const double kaps[] = {0.0, 0.3, 0.5, 0.99};
+    int i, j, q, k;
+    for (q = 0; q < 4; q++)
+        for (k = 0; k < 2; k++)
+            for (i = 0; i < 7; i++)
+                for (j = 0; j < 7; j++) {
+                    int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR;
+                    double F = -1.0, dF = -1.0, p = ph[i], y = 1.0 - p, lo;
+                    lo = k ? (5.0 / 3.0) * p - (2.0 / 3.0) * (1.0 - y * y * sqrt(y)) : 0.3 * p + 0.7 * p * p;
+                    CHECK(callk(kind, 0.3, z0s[j], kaps[q], p, &F, &dF) == SEGREMIX_OK && dF >= 0.0 &&
+                              F >= lo - 1e-15 && F <= p + 1e-15,
+                          "tiny phibar: kappa %g %s z0=%g phibar=%g F=%.17g dF=%.17g", kaps[q],
+                          k ? "bagnold" : "linear", z0s[j], p, F, dF);
+                }
+}
+
 /* kappa > 0: the limits (S = 0, z0 -> Inf, D = 0 and z0 -> 0 as for kappa = 0, phibar 0
    and 1), dF against a central difference of kreference, F non-decreasing in phibar,
    tiny kappa continuous with kappa = 0, and kappa outside [0, 1) refused */
@@ -851,6 +875,7 @@ int main(int argc, char **argv)
     test_reference(full);
     test_kappa_reference(full);
     test_kappa_somm(full);
+    test_tiny_phibar();
     test_kappa_more();
     test_random_points(full);
     test_random_monotone(full);

@@ -1139,22 +1139,26 @@ static void segremix__steady(int nz, double z0, double phim, double *phi)
    so that the exact layer average between faces a (below) and b is
        phi = (H_a - H_b)/(G_a - G_b),  1 - phi = (K_a - K_b)/(G_a - G_b),  G_a - G_b = dz/z0.
    Everything is computed from the logit x = ln(phi/(1 - phi)): ln phi = -softplus(-x),
-   ln(1 - phi) = -softplus(x), 1 - kappa phi = (1 - kappa) + kappa (1 - phi) (no
-   cancellation), and dG/dx = 1/(1 - kappa phi) lies in [1, 1/(1 - kappa)], G convex in x:
-   Newton in x converges from any start. */
+   1 - kappa phi = (1 - kappa) + kappa (1 - phi) (no cancellation), H = ln(1 + (1 - kappa)
+   e^x)/(1 - kappa) (as ln(r/q) it was a difference of two logs divided by 1 - kappa: all of
+   H lost for kappa within 1e-15 of 1, where the fuzzer found the steady state of a column
+   of mean 0.126 returned as zeros), and dG/dx = 1/(1 - kappa phi) lies in [1, 1/(1 - kappa)],
+   G convex in x: Newton in x converges from any start. */
 typedef struct segremix__kst {
-    double G, H, K, phi, q, r, x; /* q = 1 - phi, r = 1 - kappa phi */
+    double G, H, K, phi, q, r, s, x; /* q = 1 - phi, r = 1 - kappa phi, s = omk e^x/(1 + omk e^x) */
 } segremix__kst;
 
 static void segremix__k_eval(double x, double kappa, segremix__kst *e)
 {
-    double omk = 1.0 - kappa, lp = -segremix__softplus(-x), lq = -segremix__softplus(x);
-    double q = 1.0 / (1.0 + SEGREMIX_EXP(x)), r = omk + kappa * q, lr = SEGREMIX_LOG(r);
+    double omk = 1.0 - kappa, lp = -segremix__softplus(-x), ex = SEGREMIX_EXP(x);
+    double q = 1.0 / (1.0 + ex), r = omk + kappa * q, lr = SEGREMIX_LOG(r), oe = omk * ex;
     e->x = x;
     e->phi = 1.0 / (1.0 + SEGREMIX_EXP(-x));
     e->q = q;
     e->r = r;
-    e->H = (lr - lq) / omk;
+    /* ln(1 + omk e^x); past omk e^x = 1e300 (e^x may be +Inf) ln(omk) + x */
+    e->H = (oe <= 1e300 ? SEGREMIX_LOG1P(oe) : SEGREMIX_LOG(omk) + x) / omk;
+    e->s = oe <= 1e300 ? oe / (1.0 + oe) : 1.0;
     e->K = lp - lr;
     e->G = e->H + e->K;
 }
@@ -1164,9 +1168,11 @@ static void segremix__k_eval(double x, double kappa, segremix__kst *e)
    values are O(1), their differences O(dz/z0)). With t = x_a - x_b (exact rounding):
        ln(phi_a/phi_b) = log1p(q_a expm1(t)),   ln(q_a/q_b) = -log1p(phi_b expm1(t)),
        ln(r_a/r_b) = log1p(kappa phi_a q_b expm1(-t)/r_b)   (phi_a - phi_b = -phi_a q_b expm1(-t)),
-   so dK = ln(phi_a/phi_b) - ln(r_a/r_b) is a sum of two terms >= 0 and dH =
-   (ln(r_a/r_b) - ln(q_a/q_b))/(1 - kappa) a difference of terms whose ratio is below kappa.
-   Far apart (t > 30) the values' own differences are as good. Both results >= 0. */
+   so dK = ln(phi_a/phi_b) - ln(r_a/r_b) is a sum of two terms >= 0, and with
+   u = (1 - kappa) e^x, dH (1 - kappa) = ln((1 + u_a)/(1 + u_b)) = log1p(s_b expm1(t)),
+   s = u/(1 + u): one term >= 0 (it was the difference ln(r_a/r_b) - ln(q_a/q_b), whose two
+   terms agree to a factor kappa: no digit left as kappa -> 1). Far apart (t > 30) the
+   values' own differences are as good. Both results >= 0. */
 static void segremix__k_diff(const segremix__kst *a, const segremix__kst *b, double kappa,
                              double *dH, double *dK)
 {
@@ -1177,7 +1183,7 @@ static void segremix__k_diff(const segremix__kst *a, const segremix__kst *b, dou
     } else if (t > 0.0) {
         double e = SEGREMIX_EXPM1(t), lr = SEGREMIX_LOG1P(kappa * a->phi * b->q * SEGREMIX_EXPM1(-t) / b->r);
         *dK = SEGREMIX_LOG1P(a->q * e) - lr;
-        *dH = (lr + SEGREMIX_LOG1P(b->phi * e)) / (1.0 - kappa);
+        *dH = SEGREMIX_LOG1P(b->s * e) / (1.0 - kappa);
     } else {
         *dH = *dK = 0.0;
     }
@@ -1255,12 +1261,16 @@ static void segremix__steady_kappa(int nz, double z0, double kappa, double phim,
     segremix__nonincreasing(nz, phi);
 }
 
-/* The steady state of the flux of kappa (segremix__steady at kappa == 0, bit for bit). */
+/* The steady state of the flux of kappa (segremix__steady at kappa == 0, bit for bit). A
+   column of mean phim has phi <= nz phim in every layer, where the flux's factor 1 - kappa phi
+   is 1 to within kappa nz phim: at nz phim <= 1e-20 kappa's steady state is kappa = 0's to
+   double precision, and takes it (the solve above lost the mean from phim ~ 1e-73 down, by
+   1e-9 relative at 1e-81 and all of it at 1e-265: found by tests/fuzz/fuzz_meanflux.c). */
 static void segremix__steady_k(int nz, double z0, double kappa, double phim, double *phi)
 {
     double dz = 1.0 / (double)nz;
-    if (kappa == 0.0 || phim <= 0.0 || phim >= 1.0 || z0 <= 0.0 || dz / z0 > 1e15 ||
-        !segremix__finite(z0) || z0 > 1e15) {
+    if (kappa == 0.0 || phim <= 0.0 || phim * (double)nz <= 1e-20 || phim >= 1.0 || z0 <= 0.0 ||
+        dz / z0 > 1e15 || !segremix__finite(z0) || z0 > 1e15) {
         segremix__steady(nz, z0, phim, phi); /* the limits do not depend on kappa */
         return;
     }
@@ -5062,7 +5072,9 @@ SEGREMIX__PRECISE_END
                          (SEGREMIX_KEEP_OPT_LEVEL keeps its level; -O3 ran it up to 1.9x
                          slower); step_columns finishes its early lanes in one pass;
                          segremix_mean_flux with kappa > 0 takes Sommerfeld's series
-                         where the layer lies well inside (closed-form cumulants). The
+                         where the layer lies well inside (closed-form cumulants); the
+                         kappa > 0 steady state keeps its mean for kappa within 1e-15 of
+                         1 and for means below 1e-73 (found by fuzz_meanflux). The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

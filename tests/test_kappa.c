@@ -229,6 +229,47 @@ static void test_steady_extremes(void)
           "bounded, non-increasing, mean to %.1e relative", n, worst);
 }
 
+/* kappa within an ulp or two of 1: H = ln(1 + (1 - kappa) e^x)/(1 - kappa) and its differences
+   were taken as differences of logs over 1 - kappa, all digits lost (a fuzzer found a column
+   of mean 0.126 returned as zeros at kappa = 1 - 2^-52). The steady state there is within
+   1e-7 of kappa = 1 - 1e-10's (the flux moves by O(1 - kappa) away from pure fines), keeps its
+   mean to round-off, is bounded and non-increasing, and a stiff call gives it too. */
+static void test_kappa_near_one(void)
+{
+    const double k1[2] = {1.0 - DBL_EPSILON, 1.0 - 0.5 * DBL_EPSILON};
+    const double z0s[3] = {1e-3, 0.19, 3.0}, pms[3] = {0.126, 0.5, 0.9};
+    enum { NZ = 24 };
+    int a, i, j, k;
+    void *work = malloc(segremix_work_size(NZ));
+    for (a = 0; a < 2; a++)
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) {
+                segremix_params p = segremix_params_default(1.0, z0s[i]), q = p;
+                segremix_stats st;
+                double phi[NZ], ref[NZ], stf[NZ], d = 0.0, d2 = 0.0;
+                int mono = 1;
+                p.kappa = k1[a];
+                q.kappa = 1.0 - 1e-10;
+                for (k = 0; k < NZ; k++) phi[k] = ref[k] = stf[k] = k < NZ / 2 ? pms[j] + 0.05 : pms[j] - 0.05;
+                CHECK(segremix_column_equilibrium(&p, NZ, 1.0, phi) == SEGREMIX_OK &&
+                          segremix_column_equilibrium(&q, NZ, 1.0, ref) == SEGREMIX_OK,
+                      "near 1: rc");
+                segremix_step_ex(&p, NZ, 1.0, 1e4, stf, NULL, work, segremix_work_size(NZ), &st);
+                for (k = 0; k < NZ; k++) {
+                    d = segremix__max(d, fabs(phi[k] - ref[k]));
+                    d2 = segremix__max(d2, fabs(stf[k] - phi[k]));
+                    if (k && phi[k] > phi[k - 1]) mono = 0;
+                }
+                CHECK(d < 1e-7 && mono && bounded(phi, NZ) && fabs((double)(lsum(phi, NZ) / NZ) - pms[j]) < 4e-16,
+                      "kappa 1 - %.3g z0 %g mean %g: %.2e from kappa = 1 - 1e-10's, mean off by %.2e", 1.0 - k1[a],
+                      z0s[i], pms[j], d, (double)(lsum(phi, NZ) / NZ) - pms[j]);
+                CHECK(st.regime == SEGREMIX_REGIME_EQUILIBRIUM && d2 < 1e-15 &&
+                          fabs((double)(lsum(stf, NZ) / NZ) - pms[j]) < 4e-16,
+                      "kappa 1 - %.3g z0 %g mean %g: the stiff call's equilibrium (%.1e)", 1.0 - k1[a], z0s[i], pms[j], d2);
+            }
+    free(work);
+}
+
 /* max error against the exact layer averages after running to the discrete steady state */
 static double run_steady(int order, double kappa, int nz)
 {
@@ -359,6 +400,7 @@ int main(int argc, char **argv)
     test_flux();
     test_steady();
     test_steady_extremes();
+    test_kappa_near_one();
     test_orders();
     test_riemann();
     test_columns();

@@ -121,8 +121,9 @@ matrix:
 # ---- libFuzzer ----
 # fuzz_step: one column, every guarantee; fuzz_columns: segremix_step_columns against
 # segremix_step bit for bit (FUZZ_COLUMNS_SECONDS, default half of FUZZ_SECONDS), then
-# fuzz_meanflux: segremix_mean_flux's bounds, sign and monotonicity (the other half); those
-# two run one after the other beside fuzz_step (two cores), so the stage takes FUZZ_SECONDS.
+# fuzz_meanflux: segremix_mean_flux's bounds, sign and monotonicity, and the bounds, order
+# and mean of segremix_column_equilibrium (the other half); those two run one after the
+# other beside fuzz_step (two cores), so the stage takes FUZZ_SECONDS.
 FUZZ_COLUMNS_SECONDS ?= $(shell echo $$(( $(FUZZ_SECONDS) / 2 )))
 FUZZ_MEANFLUX_SECONDS ?= $(shell echo $$(( $(FUZZ_SECONDS) - $(FUZZ_COLUMNS_SECONDS) )))
 $(BUILD)/fuzz/fuzz_step: tests/fuzz/fuzz_step.c $(HDR) tests/stab_common.h

@@ -4623,7 +4623,7 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
     }
     sq = SEGREMIX_SQRT(y);
     *F = (5.0 / 3.0) * phibar - (2.0 / 3.0) * (1.0 - y * y * sq) + 2.5 * y * y * sq * sf;
-    *dF = (5.0 / 3.0) * phibar * (1.0 + y + y * y) / (1.0 + y * sq) - 2.5 * y * sq * sd; /* as mf_g */
+    *dF = segremix__mf_g(kind, alpha, phibar) - 2.5 * y * sq * sd;
     return 1;
 }
 

@@ -462,7 +462,7 @@ static void test_kappa_reference(int full)
            at z0 0.01 .. 300. Below z0 = 1 the closed form (segremix__mf_linear_k), whose
            terms for kappa near 1 would cancel (T > 16) or whose dF differences the column is
            too uniform for, so that the panels take the call (an instrumented build takes both
-           paths on this grid); from z0 = 1 on the one-panel rule (segremix__mf_linear_sliver) */
+           paths on this grid); from z0 = 1 on the one-panel rule (segremix__mf_one) */
         const double ez[] = {0.01, 0.1, 0.5, 3.0, 30.0, 100.0, 300.0};
         int e, d;
         for (q = 1; q < NKAP + full; q++)
@@ -518,6 +518,43 @@ static void test_kappa_somm(int full)
         }
     }
     CHECK(used >= 200, "somm edges: %d points", used);
+}
+
+/* kappa > 0, z0 not small: the single Gauss panel of segremix__mf_one, whose node count is
+   read off a table of the column's length in the logit, L = (1 - kappa phibar)/z0. On both
+   sides of every step of that table (L at 0.999 and 1.001 of it: just below a step the
+   smaller rule serves the longest column it is meant for), against kreference, to 1e-13 in F
+   and 1e-11 in dF: ten times the errors the table was made for (1e-14, 1e-12, with two nodes
+   to spare). */
+static void test_single_panel(int full)
+{
+    static const double bag[] = {0.01, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0}, lin[] = {0.1, 0.5};
+    const double ph[] = {0.05, 0.3, 0.6, 0.85, 0.95, 0.999}, fac[] = {0.999, 1.001};
+    double ef = 0.0, ed = 0.0;
+    int q, k, e, i, f, used = 0;
+    for (q = 1; q < NKAP + full; q++) {
+        double kap = kappas[q];
+        if (!full && q != 1 && q != 3 && q != 4) continue;
+        for (k = 0; k < 2; k++) {
+            int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR, ne = k ? 10 : 2;
+            for (e = 0; e < ne; e++)
+                for (i = 0; i < 6; i++)
+                    for (f = 0; f < 2; f++) {
+                        double L = (k ? bag[e] : lin[e]) * fac[f], z0 = (1.0 - kap * ph[i]) / L, F = -1.0, dF = -1.0;
+                        ld Fr, dFr, me;
+                        used++;
+                        CHECK(callk(kind, 0.3, z0, kap, ph[i], &F, &dF) == SEGREMIX_OK, "single panel rc");
+                        kreference(kind, 0.3, z0, kap, ph[i], &Fr, &dFr, &me);
+                        if (fabs((double)((ld)F - Fr)) > ef) ef = fabs((double)((ld)F - Fr));
+                        if (fabs((double)((ld)dF - dFr)) > ed) ed = fabs((double)((ld)dF - dFr));
+                        CHECK(fabs((double)((ld)F - Fr)) <= 1e-13 && fabs((double)((ld)dF - dFr)) <= 1e-11,
+                              "kappa %g %s single panel L=%g z0=%.17g phibar=%g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+                              kap, k ? "bagnold" : "linear", L, z0, ph[i], F, Fr, dF, dFr);
+                    }
+        }
+    }
+    CHECK(used >= 400, "single panel edges: %d points", used);
+    if (full) printf("single panel edges: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 
 /* Near the base, where u/ubar -> 0: dF >= 0 and G(phibar) <= F <= phibar for phibar down to
@@ -875,6 +912,7 @@ int main(int argc, char **argv)
     test_reference(full);
     test_kappa_reference(full);
     test_kappa_somm(full);
+    test_single_panel(full);
     test_tiny_phibar();
     test_kappa_more();
     test_random_points(full);

@@ -4095,6 +4095,107 @@ static void segremix__mf_bag12(const double *y, double *gv)
 #endif
 }
 
+/* e^x (x <= 0; 0 below -708), e^x - 1 (0 <= x <= 700) and ln(1 + x) (x >= 0, finite) in place
+   on n (even) doubles, for the nodes of segremix__mf_one: without the calls, two an
+   instruction where GCC or Clang target SSE2 (the plain loop below is the same arithmetic).
+   Cody-Waite reduction by k ln 2, k = nearest integer of x/ln 2 (by adding 1.5 2^52, which
+   needs double evaluation: FLT_EVAL_METHOD 0), e^r - 1 to r^13/13! (|r| <= ln2/2: the
+   remainder is below 5e-18 relative) by Estrin's scheme, 2^k from k's bits; the logarithm of
+   u = 1 + x as k ln 2 + 2 atanh((m - 1)/(m + 1)), m in [sqrt(1/2), sqrt(2)), to s^23/23
+   (|s| <= 0.172: 3e-18 relative), plus the rounding of 1 + x, (x - (u - 1))/u. Errors
+   against long double over 4e6 random points: at most 1.1 ulp (exp), 2.1 (expm1), 1.9
+   (log1p). */
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+#define SEGREMIX__MFV 1
+typedef double segremix__vd __attribute__((vector_size(16)));
+typedef unsigned long long segremix__vi __attribute__((vector_size(16)));
+#define SEGREMIX__MF_T segremix__vd
+#define SEGREMIX__MF_N 2
+#else
+#define SEGREMIX__MF_T double
+#define SEGREMIX__MF_N 1
+#endif
+#define SEGREMIX__MF_SHIFT 6755399441055744.0 /* 1.5 2^52 */
+
+/* r (e^r - 1)/r to r^13/13!, Estrin; T: a double or a vector of two */
+#define SEGREMIX__MF_EXPPOLY(T, r, p)                                                            \
+    do {                                                                                         \
+        T r2_ = (r) * (r), r4_ = r2_ * r2_;                                                      \
+        T b0_ = (1.0 + (r) * (1.0 / 2)) + r2_ * (1.0 / 6 + (r) * (1.0 / 24));                    \
+        T b1_ = (1.0 / 120 + (r) * (1.0 / 720)) + r2_ * (1.0 / 5040 + (r) * (1.0 / 40320));      \
+        T b2_ = (1.0 / 362880 + (r) * (1.0 / 3628800)) + r2_ * (1.0 / 39916800 + (r) * (1.0 / 479001600)); \
+        (p) = (r) * ((b0_ + r4_ * b1_) + (r4_ * r4_) * (b2_ + r4_ * (1.0 / 6227020800.0)));     \
+    } while (0)
+
+/* bits of a T as integers and back */
+#ifdef SEGREMIX__MFV
+#define SEGREMIX__MF_I segremix__vi
+#else
+#define SEGREMIX__MF_I unsigned long long
+#endif
+
+static SEGREMIX__MF_I segremix__mf_bits(SEGREMIX__MF_T v)
+{
+    SEGREMIX__MF_I b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+static SEGREMIX__MF_T segremix__mf_from(SEGREMIX__MF_I b)
+{
+    SEGREMIX__MF_T v;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
+/* all ones where c (a comparison's result: -1 or 0 per lane; 1 or 0 in the plain code) */
+#ifdef SEGREMIX__MFV
+#define SEGREMIX__MF_MASK(c) ((segremix__vi)(c))
+#else
+#define SEGREMIX__MF_MASK(c) (0 - (unsigned long long)(c))
+#endif
+
+/* which: 0 e^x, 1 e^x - 1, 2 ln(1 + x) */
+static void segremix__mf_vmath(int which, int n, double *a)
+{
+    const double ln2hi = 6.93147180369123816490e-01, ln2lo = 1.90821492927058770002e-10;
+    int i;
+    for (i = 0; i < n; i += SEGREMIX__MF_N) {
+        SEGREMIX__MF_T x, t, k, r, p, sc, y;
+        memcpy(&x, a + i, sizeof x);
+        if (which < 2) {
+            t = x * 1.4426950408889634 + SEGREMIX__MF_SHIFT;
+            k = t - SEGREMIX__MF_SHIFT;
+            r = (x - k * ln2hi) - k * ln2lo;
+            SEGREMIX__MF_EXPPOLY(SEGREMIX__MF_T, r, p);
+            sc = segremix__mf_from((segremix__mf_bits(t) + 1023) << 52);
+            if (which == 0)
+                y = segremix__mf_from(segremix__mf_bits(sc + sc * p) &
+                                      SEGREMIX__MF_MASK(x >= -708.0));
+            else
+                y = (sc - 1.0) + sc * p;
+        } else {
+            SEGREMIX__MF_T u = 1.0 + x, c = (x - (u - 1.0)) / u, m, f, sv, z, z2, z4, R;
+            SEGREMIX__MF_I b = segremix__mf_bits(u), big;
+            /* the exponent of u as a double, exactly: 2^52 + e - 2^52 */
+            k = segremix__mf_from(((b >> 52) & 0x7ff) | 0x4330000000000000ULL) - (4503599627370496.0 + 1023.0);
+            m = segremix__mf_from((b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
+            big = SEGREMIX__MF_MASK(m > 1.4142135623730951);
+            m = m * segremix__mf_from((big & 0x3fe0000000000000ULL) | (~big & 0x3ff0000000000000ULL));
+            k = k + segremix__mf_from(big & 0x3ff0000000000000ULL);
+            f = m - 1.0;
+            sv = f / (2.0 + f);
+            z = sv * sv;
+            z2 = z * z;
+            z4 = z2 * z2;
+            R = z * (((1.0 / 3 + z * (1.0 / 5)) + z2 * (1.0 / 7 + z * (1.0 / 9))) +
+                     z4 * ((1.0 / 11 + z * (1.0 / 13)) + z2 * (1.0 / 15 + z * (1.0 / 17))) +
+                     (z4 * z4) * ((1.0 / 19 + z * (1.0 / 21)) + z2 * (1.0 / 23)));
+            y = k * ln2hi + ((k * ln2lo + c) + (2.0 * sv + 2.0 * sv * R));
+        }
+        memcpy(a + i, &y, sizeof y);
+    }
+}
+
 /* One side of the split: zeta = zs + dir o, o in [0, len], x = xs + o/z0 (xs >= -1/2),
    emxs = e^{-xs}. Adds int g sigma(x) do to s[0], int g w~ do to s[1], int w~ do to s[2],
    w~ = e^{xs} sigma(x)(1 - sigma(x)) = r / (1 + e^-x)^2 with r = e^{-(x - xs)}.
@@ -4714,10 +4815,12 @@ static void segremix__mf_one(int kind, double alpha, double z0, double kappa, do
     /* the libm calls in loops of their own (no live registers to spill around them) */
     if (kappa == 0.0) {
         for (i = 0; i < n; i++) e[i] = -SEGREMIX_FABS(xt + L * tau[i]);
-        for (i = 0; i < n; i++) e[i] = SEGREMIX_EXP(e[i]); /* e^-|x| */
+        segremix__mf_vmath(0, n, e); /* e^-|x| */
     } else {
-        for (i = 0; i < n; i++) e[i] = SEGREMIX_EXPM1(L * tau[i]);
-        for (i = 0; i < n; i++) lg[i] = SEGREMIX_LOG1P(q0 * e[i]);
+        for (i = 0; i < n; i++) e[i] = L * tau[i];
+        segremix__mf_vmath(1, n, e); /* expm1 */
+        for (i = 0; i < n; i++) lg[i] = q0 * e[i];
+        segremix__mf_vmath(2, n, lg); /* log1p */
     }
     for (i = 0; i < n; i++) {
         double x = xt + L * tau[i], y, g, ex, q, hp, sw;
@@ -4850,6 +4953,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
         } else {
             /* c = phibar + z0 [ln(1 - e^-a) - ln(1 - e^-b)] (ERRATA), x at the base -c/z0 */
             double cu; /* 1 - c */
+            int rule;
             /* ln(1 - e^-x) > -e^-50 = -2e-22 for x > 50: 0 there, which spares two libm
                calls (and exp's slow underflow path when z0 is small) */
             dL = (a > 50.0 ? 0.0 : segremix__log1mexp(a)) - (b > 50.0 ? 0.0 : segremix__log1mexp(b));
@@ -4877,6 +4981,15 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                          zz / sq * (1.25 * e2 + r * ((15.0 / 16.0) * e4 + r * ((525.0 / 64.0) * e6 +
                                                                  r * ((51975.0 / 256.0) * e8 + r * (10135125.0 / 1024.0) * e10))));
                 }
+                *F = segremix__min(1.0, segremix__max(0.0, f));
+                if (dF) *dF = df;
+                return SEGREMIX_OK;
+            }
+            /* a column short in x: one panel (x_t = dL - b, L = 1/z0); for BAGNOLD only to
+               L = 3 (z0 >= 1/3), past which the split panels' tabulated e^-x cost less */
+            rule = segremix__mf1_rule(profile, 1.0 / z0);
+            if (rule >= 0 && (profile == SEGREMIX_PROFILE_LINEAR || z0 >= 1.0 / 3.0)) {
+                segremix__mf_one(profile, alpha, z0, 0.0, dL - b, 1.0 / z0, rule, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
                 return SEGREMIX_OK;

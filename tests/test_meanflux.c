@@ -520,31 +520,37 @@ static void test_kappa_somm(int full)
     CHECK(used >= 200, "somm edges: %d points", used);
 }
 
-/* kappa > 0, z0 not small: the single Gauss panel of segremix__mf_one, whose node count is
-   read off a table of the column's length in the logit, L = (1 - kappa phibar)/z0. On both
+/* z0 not small: the single Gauss panel of segremix__mf_one, whose node count is read off a
+   table of the column's length in the logit, L = (1 - kappa phibar)/z0 (kappa = 0 and > 0). On both
    sides of every step of that table (L at 0.999 and 1.001 of it: just below a step the
    smaller rule serves the longest column it is meant for), against kreference, to 1e-13 in F
    and 1e-11 in dF: ten times the errors the table was made for (1e-14, 1e-12, with two nodes
    to spare). */
 static void test_single_panel(int full)
 {
-    static const double bag[] = {0.01, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0}, lin[] = {0.1, 0.5};
+    static const double bag[] = {0.01, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0}, lin[] = {0.1, 0.5, 1.0};
     const double ph[] = {0.05, 0.3, 0.6, 0.85, 0.95, 0.999}, fac[] = {0.999, 1.001};
     double ef = 0.0, ed = 0.0;
     int q, k, e, i, f, used = 0;
-    for (q = 1; q < NKAP + full; q++) {
-        double kap = kappas[q];
-        if (!full && q != 1 && q != 3 && q != 4) continue;
+    for (q = 0; q < NKAP + full; q++) {
+        /* q = 0: kappa = 0, whose own code takes the panel for LINEAR and, to L = 3, BAGNOLD */
+        double kap = q ? kappas[q] : 0.0;
+        if (!full && q != 0 && q != 1 && q != 3 && q != 4) continue;
         for (k = 0; k < 2; k++) {
-            int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR, ne = k ? 10 : 2;
+            int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR, ne = k ? (q ? 10 : 6) : 3;
             for (e = 0; e < ne; e++)
                 for (i = 0; i < 6; i++)
                     for (f = 0; f < 2; f++) {
                         double L = (k ? bag[e] : lin[e]) * fac[f], z0 = (1.0 - kap * ph[i]) / L, F = -1.0, dF = -1.0;
                         ld Fr, dFr, me;
                         used++;
-                        CHECK(callk(kind, 0.3, z0, kap, ph[i], &F, &dF) == SEGREMIX_OK, "single panel rc");
-                        kreference(kind, 0.3, z0, kap, ph[i], &Fr, &dFr, &me);
+                        if (q) {
+                            CHECK(callk(kind, 0.3, z0, kap, ph[i], &F, &dF) == SEGREMIX_OK, "single panel rc");
+                            kreference(kind, 0.3, z0, kap, ph[i], &Fr, &dFr, &me);
+                        } else {
+                            CHECK(call(kind, 0.3, z0, ph[i], &F, &dF) == SEGREMIX_OK, "single panel rc");
+                            reference(kind, 0.3, z0, ph[i], &Fr, &dFr);
+                        }
                         if (fabs((double)((ld)F - Fr)) > ef) ef = fabs((double)((ld)F - Fr));
                         if (fabs((double)((ld)dF - dFr)) > ed) ed = fabs((double)((ld)dF - dFr));
                         CHECK(fabs((double)((ld)F - Fr)) <= 1e-13 && fabs((double)((ld)dF - dFr)) <= 1e-11,
@@ -553,7 +559,7 @@ static void test_single_panel(int full)
                     }
         }
     }
-    CHECK(used >= 400, "single panel edges: %d points", used);
+    CHECK(used >= 500, "single panel edges: %d points", used);
     if (full) printf("single panel edges: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 

@@ -4246,14 +4246,19 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
             for (k = 0; k < 12; k++) r[k] = ex[12 * j + k];
         else if (!map) {
             /* the nodes are symmetric, x_{11-k} = 1 - x_k: e^{-L x_{11-k}} = e^{-L} / e^{-L x_k} */
-            double L = l * iz0, ea = SEGREMIX_EXP(-a * iz0), eL = SEGREMIX_EXP(-L);
+            double L = l * iz0, ev[8];
+            for (k = 0; k < 6; k++) ev[k] = -L * segremix__mf_x[k];
+            ev[6] = -a * iz0;
+            ev[7] = -L;
+            segremix__mf_vmath(0, 8, ev);
             for (k = 0; k < 6; k++) {
-                double e = SEGREMIX_EXP(-L * segremix__mf_x[k]);
-                r[k] = ea * e;
-                r[11 - k] = ea * (eL / e);
+                r[k] = ev[6] * ev[k];
+                r[11 - k] = ev[6] * (ev[7] / ev[k]);
             }
-        } else
-            for (k = 0; k < 12; k++) r[k] = SEGREMIX_EXP(-o[k] * iz0);
+        } else {
+            for (k = 0; k < 12; k++) r[k] = -o[k] * iz0;
+            segremix__mf_vmath(0, 12, r);
+        }
         for (k = 0; k < 12; k++) {
             double E = emxs * r[k], q = 1.0 / (1.0 + E), wq = wt[k] * r[k] * q * q;
             s0 += wt[k] * gv[k] * (E * q);

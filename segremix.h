@@ -737,15 +737,15 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
    2.4e-15 (LINEAR), 3.8e-13 (BAGNOLD); in dF 7.4e-14 (LINEAR), 5.5e-12 (BAGNOLD); with
    kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
-   0.89, 0.99, 0.9999) at most 1.2e-14 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
-   5.5e-12 in dF (make check-meanflux).
+   0.89, 0.99, 0.9999) at most 5.4e-15 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
+   3.1e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2; means over phibar and bands of z0, and the dearest
-   single call of a grid; docs/integration.md section 10): PLUG 9 ns; LINEAR 16-273 ns, at
-   most 330-450 ns a call (z0 ~ 1); BAGNOLD 32-455 ns, 830-970 ns at most (z0 ~ 0.02: both
-   sides' panels). kappa > 0: LINEAR 41-270 ns; BAGNOLD 89-292 ns where z0 < 1e-3 and kappa
-   <= 0.9 (the series), 330-1570 ns elsewhere and up to 4.5 us a call (the panels: a log a
-   node near the centre, twice the panels below it when kappa > 0.63), over the 300 ns aimed
-   for.
+   single call of a grid; docs/integration.md section 10): PLUG 8 ns; LINEAR 16-180 ns, at
+   most 250 ns a call (z0 ~ 1); BAGNOLD 32-367 ns, 600 ns at most (z0 ~ 0.02: both sides'
+   panels). kappa > 0: LINEAR 42-218 ns, at most 270-330 ns; BAGNOLD 91-290 ns where z0 < 1e-3
+   and kappa <= 0.9 (the series), 280-290 ns from z0 = 1 up (one panel), 570-1560 ns between
+   and up to 3.2 us a call (the split panels: a log a node near the centre, twice the panels
+   below it when kappa > 0.63), over the 300 ns aimed for.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -5303,7 +5303,9 @@ SEGREMIX__PRECISE_END
                          flux) and segremix_step_var, segremix_profile_shear; the coarse
                          regime on whole-layer unions with a limited linear remap back;
                          segremix_mean_flux (with kappa: the asymmetric steady state;
-                         LINEAR in closed form below z0 = 1 and one panel above it);
+                         LINEAR in closed form below z0 = 1; one Gauss panel over a
+                         column short in the logit, 6 to 40 nodes by its length, with
+                         exp, expm1 and log1p inline, two an instruction on SSE2);
                          precise floating-point mode in -ffast-math units; the end of a
                          call vectorised, the lanes' solve and pivots across lanes, the
                          solve forming its pivots' products itself; capped fronts at D = 0

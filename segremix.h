@@ -156,7 +156,11 @@
           Averaging that reconstruction gives the coarse values back, so on aligned layers
           the coarse state survives from call to call and the error on the column is the
           coarse grid's own plus one O(dz_c^2) reconstruction (not O(dz_c) as a
-          piecewise-constant copy would give); doubling nz never coarsens the grid stepped.
+          piecewise-constant copy would give). Doubling nz keeps the grid stepped or makes it
+          finer where nz itself has whole layers (2f divides 2 nz); where it has none (nz/m
+          layers), 2 nz's whole layers can be coarser, by less than 2x (S = h = 1, dt = 4,
+          order 1: nz = 25 steps 12 layers, nz = 50 steps 10; of all nz <= 1500, dt from
+          1e-3 to 7.9, 5.7 % of the pairs, at worst 71 -> 36 layers).
           Order 2 keeps its own sub-steps there only where its grid (half the layers of
           order 1, courant/2) resolves the remixing length, S dz_c <= D, and its sub-step
           stays second order (D tau lambda_1 <= 0.25, step 4); otherwise the call makes

@@ -9,7 +9,8 @@
    half of it), runs to t = 1 (one call of dt when dt > 1). The calls of the grid take all three paths of a capped
    call: explicit, the coarse grid with order-2 sub-steps, and order 2 falling back to
    order-1 sub-steps; the test checks it does. D = 0 on the two shock starts, one call of
-   dt = 1, 2, 4 (C up to 6400): (a) and (b) too. tests/bench/capmap.c draws the map. */
+   dt = 1, 2, 4 (C up to 6400): (a) and (b) too. And the planner under doubling nz (the grid
+   stepped, check_doubling). tests/bench/capmap.c draws the map. */
 #define SEGREMIX_IMPLEMENTATION
 #include "segremix.h"
 #include "test.h"
@@ -32,6 +33,42 @@ typedef struct outcome {
 } outcome;
 
 static double phi[1600], ex1[1600], exT[1600];
+
+/* The planner under doubling (the rule quoted in THE SCHEME): at the same sub-step order,
+   2 nz steps at least as many layers as nz where nz's coarse layers are whole layers (or nz
+   is explicit), and more than half as many where they are not. nz = 2 .. 300 against 2 nz,
+   dt = 1e-3 .. 7.9 in steps of 10 %, both orders. Returns the number of pairs compared. */
+static int nc_of(int order, int nz, double dt, int *sub)
+{
+    segremix_params p = segremix_params_default(1.0, 0.1);
+    segremix__plan pl;
+    p.order = order;
+    segremix__plan_call(&p, nz, 1.0, dt, &pl);
+    *sub = pl.order;
+    return pl.kind == SEGREMIX__P_COARSE ? pl.nc : (pl.kind == SEGREMIX__P_EXPL ? nz : -1);
+}
+
+static int check_doubling(void)
+{
+    int o, nz, q, pairs = 0, bad_whole = 0, bad_half = 0;
+    for (o = 1; o <= 2; o++)
+        for (nz = 2; nz <= 300; nz++)
+            for (q = 0; q < 100; q++) {
+                double dt = 1e-3 * pow(1.1, (double)q);
+                int sa, sb, a = nc_of(o, nz, dt, &sa), b = nc_of(o, 2 * nz, dt, &sb);
+                if (dt > 7.9) break;
+                if (a < 0 || b < 0 || sa != sb) continue;
+                pairs++;
+                if (nz % a == 0 && b < a) {
+                    if (bad_whole++ < 5) CHECK(0, "order %d dt %g: nz %d steps %d layers, 2 nz only %d", o, dt, nz, a, b);
+                } else if (!(2 * b > a)) {
+                    if (bad_half++ < 5) CHECK(0, "order %d dt %g: nz %d steps %d layers, 2 nz %d (2x coarser)", o, dt, nz, a, b);
+                }
+            }
+    CHECK(bad_whole == 0 && bad_half == 0 && pairs > 20000, "planner under doubling: %d pairs, %d and %d wrong", pairs,
+          bad_whole, bad_half);
+    return pairs;
+}
 
 /* the exact layer averages at T (into ex) */
 static void exact(int kind, double D, int nz, double T, double *ex)
@@ -69,6 +106,7 @@ int main(int argc, char **argv)
     int seen_coarse2 = 0, seen_fallback = 0, seen_coarse1 = 0;
     double worst_a = 0.0, worst_b = 0.0, worst_rate[2] = {0.0, 0.0};
     test_init(argc, argv);
+    check_doubling();
     for (d = 0; d < ND; d++)
         for (c = 0; c < NKIND; c++)
             for (i = 0; i < NNZ; i++) {

@@ -162,8 +162,8 @@
           order 1: nz = 25 steps 12 layers, nz = 50 steps 10; of all nz <= 1500, dt from
           1e-3 to 7.9, 5.7 % of the pairs, at worst 71 -> 36 layers).
           Order 2 keeps its own sub-steps there only where its grid (half the layers of
-          order 1, courant/2) resolves the remixing length, S dz_c <= D, and its sub-step
-          stays second order (D tau lambda_1 <= 0.25, step 4); otherwise the call makes
+          order 1, courant/2) resolves the remixing length, S dz_c <= D (S dz_c <= 2 D
+          on a grid of 24 layers or more), and its sub-step stays second order (D tau lambda_1 <= 0.25, step 4); otherwise the call makes
           order-1 sub-steps at the full courant, on the column itself when
           ceil(S dt/(courant dz)) <= max_substeps, else on order 1's coarse grid: there
           order 1 on a grid twice as fine is the more accurate (docs/stability.md, the
@@ -2490,14 +2490,17 @@ static void segremix__plan_steps(const segremix_params *p, int nz, double h, dou
 
 /* Whether an order-2 call that has to coarsen gains by its own sub-steps on its grid
    (nc layers, half those of order 1 at the same call: courant/2): only where that grid
-   resolves the remixing length, S dz_c <= D (the cell Peclet number at most 1), and
-   where the order-2 sub-step itself stays second order (segremix__order2 takes the
-   whole call at first order when D tau lambda_1 > 0.25). Elsewhere order 1 on its own,
-   twice finer grid is the more accurate (tests/bench/capmap.c check) and the call takes
-   it. */
+   resolves the remixing length, S dz_c <= D (the cell Peclet number at most 1; at most 2
+   on a grid of 24 layers or more), and where the order-2 sub-step itself stays second
+   order (segremix__order2 takes the whole call at first order when D tau lambda_1 >
+   0.25). Elsewhere order 1 on its own, twice finer grid is the more accurate
+   (tests/bench/capmap.c check: with the bound 2 on every grid, 32 cases of (a) or (b)
+   fail against 15 with 1, among them order 2 on 5 layers losing to order 1 on 10;
+   with 2 from 24 layers on, 14: D = 0.02, nz = 25 -> 50, dt = 1 went from E x4.2 to
+   E x1.3 and, from the reverse-graded start, from x3.6 to x2.2) and the call takes it. */
 static int segremix__o2_coarse_pays(const segremix_params *p, double h, const segremix__plan *pl)
 {
-    if (!(p->S * (h / (double)pl->nc) <= p->D)) return 0;
+    if (!(p->S * (h / (double)pl->nc) <= (pl->nc >= 24 ? 2.0 : 1.0) * p->D)) return 0;
     return !(pl->r * (2.0 - 2.0 * SEGREMIX_COS(SEGREMIX__PI / (double)pl->nc)) > 0.25);
 }
 

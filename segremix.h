@@ -163,7 +163,8 @@
           1e-3 to 7.9, 5.7 % of the pairs, at worst 71 -> 36 layers).
           Order 2 keeps its own sub-steps there only where its grid (half the layers of
           order 1, courant/2) resolves the remixing length, S dz_c <= D (S dz_c <= 2 D
-          on a grid of 24 layers or more), and its sub-step stays second order (D tau lambda_1 <= 0.25, step 4); otherwise the call makes
+          on a grid of 24 layers or more), and its sub-step stays second order
+          (D tau lambda_1 <= 0.25, step 4); otherwise the call makes
           order-1 sub-steps at the full courant, on the column itself when
           ceil(S dt/(courant dz)) <= max_substeps, else on order 1's coarse grid: there
           order 1 on a grid twice as fine is the more accurate (docs/stability.md, the
@@ -4103,10 +4104,12 @@ static void segremix__mf_bag12(const double *y, double *gv)
 }
 
 /* e^x (x <= 0; 0 below -708), e^x - 1 (0 <= x <= 700) and ln(1 + x) (x >= 0, finite) in place
-   on n (even) doubles, for the nodes of segremix__mf_one: without the calls, two an
-   instruction where GCC or Clang target SSE2 (the plain loop below is the same arithmetic).
+   on n (even) doubles, for the nodes of segremix__mf_one and segremix__mf_side's computed
+   panels: without the calls, two an instruction where GCC or Clang target SSE2, and the same
+   arithmetic in the plain loop elsewhere; where doubles are evaluated in a wider format
+   (FLT_EVAL_METHOD != 0, x87) libm's calls instead (SEGREMIX_EXP, _EXPM1, _LOG1P).
    Cody-Waite reduction by k ln 2, k = nearest integer of x/ln 2 (by adding 1.5 2^52, which
-   needs double evaluation: FLT_EVAL_METHOD 0), e^r - 1 to r^13/13! (|r| <= ln2/2: the
+   needs double evaluation), e^r - 1 to r^13/13! (|r| <= ln2/2: the
    remainder is below 5e-18 relative) by Estrin's scheme, 2^k from k's bits; the logarithm of
    u = 1 + x as k ln 2 + 2 atanh((m - 1)/(m + 1)), m in [sqrt(1/2), sqrt(2)), to s^23/23
    (|s| <= 0.172: 3e-18 relative), plus the rounding of 1 + x, (x - (u - 1))/u. Errors
@@ -4122,6 +4125,9 @@ typedef unsigned long long segremix__vi __attribute__((vector_size(16)));
 #else
 #define SEGREMIX__MF_T double
 #define SEGREMIX__MF_N 1
+#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0
+#define SEGREMIX__MF_LIBM 1
+#endif
 #endif
 #define SEGREMIX__MF_SHIFT 6755399441055744.0 /* 1.5 2^52 */
 
@@ -4166,6 +4172,14 @@ static void segremix__mf_vmath(int which, int n, double *a)
 {
     const double ln2hi = 6.93147180369123816490e-01, ln2lo = 1.90821492927058770002e-10;
     int i;
+#ifdef SEGREMIX__MF_LIBM
+    for (i = 0; i < n; i++)
+        a[i] = which == 0 ? (a[i] >= -708.0 ? SEGREMIX_EXP(a[i]) : 0.0)
+                          : (which == 1 ? SEGREMIX_EXPM1(a[i]) : SEGREMIX_LOG1P(a[i]));
+    (void)ln2hi;
+    (void)ln2lo;
+    return;
+#endif
     for (i = 0; i < n; i += SEGREMIX__MF_N) {
         SEGREMIX__MF_T x, t, k, r, p, sc, y;
         memcpy(&x, a + i, sizeof x);
@@ -4717,8 +4731,9 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
    (1 - zeta)^{3/2} is made smooth by x - x_t = L s^2 (the rule in s). N from L: the
    measured need over phibar, kappa = 0 .. 0.99 for |F - ref| < 1e-14, |dF - ref| < 1e-12,
    plus two nodes, rounded up to a tabulated rule (tests/test_meanflux.c checks the result
-   against its long-double references on both sides of every step of the table). One expm1
-   per node (and one log1p for kappa > 0): no e^x is formed that can overflow, and
+   against its long-double references on both sides of every step of the table). One
+   exponential a node (kappa = 0: e^-|x|; kappa > 0: expm1 and a log1p, segremix__mf_vmath):
+   no e^x is formed that can overflow, and
    sigma (1 - sigma) is scaled by e^{|x*|}, x* the point of the column nearest x = 0, so
    that it stays finite and normal as phibar nears 0 or 1.
    Gauss-Legendre on [0,1], the lower half of each rule (t_{N-1-i} = 1 - t_i, same weight): */
@@ -4824,7 +4839,7 @@ static void segremix__mf_one(int kind, double alpha, double z0, double kappa, do
         jw[i] = bag ? 2.0 * u * w : w;
         jw[n - 1 - i] = bag ? 2.0 * v * w : w;
     }
-    /* the libm calls in loops of their own (no live registers to spill around them) */
+    /* the exponentials and logarithms in passes of their own (segremix__mf_vmath) */
     if (kappa == 0.0) {
         for (i = 0; i < n; i++) e[i] = -SEGREMIX_FABS(xt + L * tau[i]);
         segremix__mf_vmath(0, n, e); /* e^-|x| */

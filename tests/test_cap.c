@@ -55,8 +55,10 @@ static int check_doubling(void)
         for (nz = 2; nz <= 300; nz++)
             for (q = 0; q < 100; q++) {
                 double dt = 1e-3 * pow(1.1, (double)q);
-                int sa, sb, a = nc_of(o, nz, dt, &sa), b = nc_of(o, 2 * nz, dt, &sb);
+                int sa, sb, a, b;
                 if (dt > 7.9) break;
+                a = nc_of(o, nz, dt, &sa);
+                b = nc_of(o, 2 * nz, dt, &sb);
                 if (a < 0 || b < 0 || sa != sb) continue;
                 pairs++;
                 if (nz % a == 0 && b < a) {

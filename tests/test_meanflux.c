@@ -523,7 +523,8 @@ static void test_kappa_somm(int full)
 /* z0 not small: the single Gauss panel of segremix__mf_one, whose node count is read off a
    table of the column's length in the logit, L = (1 - kappa phibar)/z0 (kappa = 0 and > 0). On both
    sides of every step of that table (L at 0.999 and 1.001 of it: just below a step the
-   smaller rule serves the longest column it is meant for), against kreference, to 1e-13 in F
+   smaller rule serves the longest column it is meant for), against kreference (reference
+   at kappa = 0), to 1e-13 in F
    and 1e-11 in dF: ten times the errors the table was made for (1e-14, 1e-12, with two nodes
    to spare). */
 static void test_single_panel(int full)

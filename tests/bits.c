@@ -3,8 +3,9 @@
    -march, the -O2 the implementation compiles itself at, SEGREMIX_KEEP_OPT_LEVEL) or the
    instruction set chosen at run time. Each build of this program prints the FNV-1a hash
    of every double written by segremix_step (orders 1 and 2, kappa, a shear w, stiff and
-   equilibrium calls, the coarse regime) and segremix_step_columns, after a fixed sequence
-   of calls from fixed starts; bits_check.sh requires every build to print the same. */
+   equilibrium calls, the coarse regime), segremix_step_columns and segremix_mean_flux,
+   after a fixed sequence of calls from fixed starts; bits_check.sh requires every build to
+   print the same. */
 #define SEGREMIX_IMPLEMENTATION
 #include "segremix.h"
 #include <stdio.h>
@@ -82,6 +83,31 @@ int main(void)
                         mix(phi, nz * NCOL);
 #endif
                     }
+#ifndef SEGREMIX_NO_HOST
+    {
+        /* segremix_mean_flux on a grid of literals (both profiles, kappa from 0 to within
+           1e-12 of 1, z0 from 1e-7 to 1e5, phibar from 1e-300 to 1 - 1e-12): its own exp,
+           expm1 and log1p (segremix__mf_vmath) are two an instruction on SSE2 and plain C
+           with SEGREMIX_NO_VECTOR_EXTENSIONS, one source; the gcc-O2-novec build compares
+           the two */
+        static const double z0s[] = {1e-7, 1e-4, 3e-3, 0.02, 0.07, 0.3, 1.0, 3.0, 30.0, 1e5};
+        static const double phs[] = {1e-300, 1e-12, 1e-3, 0.05, 0.3, 0.5, 0.77, 0.95, 0.999, 0.999999999999};
+        static const double kps[] = {0.0, 0.3, 0.9, 0.99, 0.999999999999};
+        int pr, iz, ip, ik;
+        for (pr = 0; pr < 2; pr++)
+            for (ik = 0; ik < 5; ik++)
+                for (iz = 0; iz < 10; iz++)
+                    for (ip = 0; ip < 10; ip++) {
+                        segremix_params p = segremix_params_default(1.0, z0s[iz]);
+                        double fd[2] = {-1.0, -1.0};
+                        p.kappa = kps[ik];
+                        bad |= segremix_mean_flux(&p, 1.0, phs[ip], pr ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR,
+                                                  0.3, fd, fd + 1) != SEGREMIX_OK;
+                        calls++;
+                        mix(fd, 2);
+                    }
+    }
+#endif
     printf("bits: %d calls, hash %016llx\n", calls, (unsigned long long)hash);
     printf("bits: %d passed, %d failed\n", !bad, bad);
     return bad;

@@ -1597,15 +1597,17 @@ static void segremix__faces(int n, double h, double *f)
     for (k = 0; k <= n; k++) f[k] = (double)k * d;
 }
 
-/* The host's sigma remap of one column: src (nz values, as given: the bound comes after)
-   on the intermediate layers of segremix_step's w, averaged onto the uniform layers in x.
+/* The host's sigma remap of one column: src (nz values, as given) on the intermediate
+   layers of segremix_step's w, averaged onto the uniform layers in x and brought into
+   [0,1] there (segremix__take_in's bound: its test made in the same pass).
    When no face moves by more than a layer (|dt w_k| <= dz, the usual case) each uniform
    layer overlaps only its own intermediate layer and the two neighbours, and the exact
    average is the upwind form
        x_k + a_k (x_{k-1} - x_k) + b_{k+1} (x_{k+1} - x_k),
    a_k = max(dt w_k, 0)/dz, b_k = max(-dt w_k, 0)/dz, a convex combination (the own
    overlap dz - a_k dz - b_{k+1} dz is >= 0 when every thickness is > 0): one pass, no
-   branch, vectorised, uniform data kept bit for bit. Otherwise the general remap above.
+   branch, vectorised, uniform data kept bit for bit (the test |dt w_k| <= dz in the same
+   pass: where it fails, x is written again). Otherwise the general remap above.
    tmp: nz+1 doubles, fa: nz+1 doubles; src and x distinct. */
 static void segremix__sigma(int nz, double dz, double dt, const double *w, ptrdiff_t ws,
                             const double *SEGREMIX__RESTRICT src, double *SEGREMIX__RESTRICT x,
@@ -1613,36 +1615,58 @@ static void segremix__sigma(int nz, double dz, double dt, const double *w, ptrdi
 {
     int k, j, far = 0;
     double id = 1.0 / dz;
+    uint64_t out = 0, K = SEGREMIX__TOP(0x3ff0000000000000ull);
+    if (nz == 1) {
+        x[0] = src[0];
+        segremix__take_in(1, x, 1);
+        return;
+    }
     tmp[0] = 0.0;
     tmp[nz] = 0.0;
-    for (k = 1; k < nz; k++) {
-        double d = dt * w[(ptrdiff_t)k * ws];
-        tmp[k] = d;
-        far |= !(SEGREMIX_FABS(d) <= dz);
-    }
-    if (!far) {
-        double c0 = src[0], cl;
-        if (nz == 1) { x[0] = c0; return; }
+    {
+        /* one pass: the face displacements d_k = dt w_k (kept for the general remap), the
+           test |d_k| <= dz, the two-neighbour update and the bound test of its result (as
+           segremix__take_in's), in blocks of a fixed length so that it vectorises at -O2 */
+        double c0 = src[0], cl = src[nz - 1], d1 = dt * w[ws], dl = dt * w[(ptrdiff_t)(nz - 1) * ws];
+        uint64_t a[SEGREMIX__B] = {0}, fr[SEGREMIX__B] = {0}, KD = SEGREMIX__TOP(segremix__bits(dz));
         /* the two end layers: a_0 = 0 and b_nz = 0 (walls) */
-        x[0] = c0 + (0.0 * (c0 - c0) +
-                     segremix__max(-tmp[1], 0.0) * id * (src[1] - c0));
-        cl = src[nz - 1];
-        x[nz - 1] = cl + (segremix__max(tmp[nz - 1], 0.0) * id * (src[nz - 2] - cl) +
-                          0.0 * (cl - cl));
+        x[0] = c0 + (0.0 * (c0 - c0) + segremix__max(-d1, 0.0) * id * (src[1] - c0));
+        x[nz - 1] = cl + (segremix__max(dl, 0.0) * id * (src[nz - 2] - cl) + 0.0 * (cl - cl));
+        tmp[1] = d1;
+        tmp[nz - 1] = dl;
         for (k = 1; k + SEGREMIX__B <= nz - 1; k += SEGREMIX__B)
             for (j = 0; j < SEGREMIX__B; j++) {
                 int i = k + j;
-                double c = src[i], cb = src[i - 1];
-                double ct = src[i + 1];
-                double ab = segremix__max(tmp[i], 0.0) * id, bt = segremix__max(-tmp[i + 1], 0.0) * id;
-                x[i] = c + (ab * (cb - c) + bt * (ct - c));
+                double c = src[i], cb = src[i - 1], ct = src[i + 1];
+                double db = dt * w[(ptrdiff_t)i * ws], du = dt * w[(ptrdiff_t)(i + 1) * ws];
+                double ab = segremix__max(db, 0.0) * id, bt = segremix__max(-du, 0.0) * id, v;
+                uint64_t u;
+                tmp[i] = db;
+                v = c + (ab * (cb - c) + bt * (ct - c));
+                x[i] = v;
+                u = segremix__bits(v);
+                a[j] |= u | (u + K);
+                fr[j] |= (segremix__bits(db) & 0x7fffffffffffffffull) + KD;
             }
         for (; k < nz - 1; k++) {
-            double c = src[k], cb = src[k - 1];
-            double ct = src[k + 1];
-            double ab = segremix__max(tmp[k], 0.0) * id, bt = segremix__max(-tmp[k + 1], 0.0) * id;
+            double c = src[k], cb = src[k - 1], ct = src[k + 1];
+            double db = dt * w[(ptrdiff_t)k * ws], du = dt * w[(ptrdiff_t)(k + 1) * ws];
+            double ab = segremix__max(db, 0.0) * id, bt = segremix__max(-du, 0.0) * id;
+            tmp[k] = db;
             x[k] = c + (ab * (cb - c) + bt * (ct - c));
+            far |= !(SEGREMIX_FABS(db) <= dz);
+            out |= segremix__bits(x[k]) | (segremix__bits(x[k]) + K);
         }
+        far |= !(SEGREMIX_FABS(dl) <= dz);
+        for (j = 0; j < SEGREMIX__B; j++) {
+            out |= a[j];
+            far |= (int)(fr[j] >> 63);
+        }
+        out |= segremix__bits(x[0]) | (segremix__bits(x[0]) + K);
+        out |= segremix__bits(x[nz - 1]) | (segremix__bits(x[nz - 1]) + K);
+    }
+    if (!far) {
+        if (out >> 63) segremix__bound_carry(nz, x, 1);
         return;
     }
     segremix__load(nz, src, 1, x);
@@ -1650,6 +1674,7 @@ static void segremix__sigma(int nz, double dz, double dt, const double *w, ptrdi
     fa[nz] = (double)nz * dz;
     segremix__remap(nz, fa, x, nz, dz, tmp);
     memcpy(x, tmp, (size_t)nz * sizeof(double));
+    segremix__take_in(nz, x, 1);
 }
 
 /* Nonzero when any of n values at stride s is NaN, Inf or outside [0,1] by more than
@@ -2671,10 +2696,9 @@ static int segremix__begin(const segremix_params *p, int nz, double dt, const se
     }
     segremix__ws_init(nz, work, ws);
     segremix__ws_flux(ws, p->kappa);
-    if (w) {
+    if (w)
         segremix__sigma(nz, pl->dz, dt, w, 1, phi, ws->X, ws->TMP, ws->FA);
-        segremix__take_in(nz, ws->X, 1);
-    } else
+    else
         segremix__load_in(nz, phi, ws->X);
     return 1;
 }
@@ -5250,12 +5274,12 @@ SEGREMIX_DEF int segremix_step_columns(const segremix_params *p, int nz, int nco
                     int j = j0 + lane[i < nb ? i : 0];
                     double *x = col;
                     segremix__load(nz, phi + (ptrdiff_t)j * cs, ls, col);
-                    if (w) {
+                    if (w) { /* (remapped and brought into [0,1]) */
                         x = ws;
                         segremix__sigma(nz, h[j] / (double)nz, dt, w + (ptrdiff_t)j * wcs, wls,
                                         col, x, wcol, ws + nz + 1);
-                    }
-                    segremix__take_in(nz, x, 1);
+                    } else
+                        segremix__take_in(nz, x, 1);
                     for (k = 0; k < nz; k++) X[(size_t)k * SEGREMIX__W + (size_t)i] = x[k];
                 }
             }

@@ -1701,7 +1701,30 @@ static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff
     /* one branch-free pass: the bits of each interior face (Inf and NaN have the top
        exponent), and the thickness dz + dt (w_{k+1} - w_k) of every layer below it */
     uint64_t acc = 0;
-    for (k = 1; k < nz; k++) {
+    k = 1;
+    if (s == 1 && nz > SEGREMIX__B + 1) {
+        /* contiguous faces: the same tests in blocks of a fixed length, the thickness on its
+           bits (t > 0 exactly when bits(t) - 1 < bits(+Inf): NaN, -0 and negatives wrap
+           above), so that they vectorise even at -O2 */
+        uint64_t a[SEGREMIX__B] = {0}, b[SEGREMIX__B] = {0}, K = SEGREMIX__TOP(0x7fefffffffffffffull);
+        int j;
+        wb = w[1];
+        acc = (segremix__bits(wb) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+        bad = !(dz + dt * (wb - 0.0) > 0.0);
+        for (k = 2; k + SEGREMIX__B <= nz; k += SEGREMIX__B)
+            for (j = 0; j < SEGREMIX__B; j++) {
+                double wt = w[k + j];
+                uint64_t t = segremix__bits(dz + dt * (wt - w[k + j - 1])) - 1u;
+                a[j] |= (segremix__bits(wt) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
+                b[j] |= t | (t + K);
+            }
+        for (j = 0; j < SEGREMIX__B; j++) {
+            acc |= a[j];
+            bad |= (int)(b[j] >> 63);
+        }
+        wb = w[k - 1];
+    }
+    for (; k < nz; k++) {
         double wt = w[(ptrdiff_t)k * s];
         acc |= (segremix__bits(wt) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
         bad |= !(dz + dt * (wt - wb) > 0.0);
@@ -3928,24 +3951,27 @@ SEGREMIX_DEF int segremix_sigma_flux(int nz, const double *div, double *w)
 
 SEGREMIX_DEF int segremix_layer_thickness(int nz, double h, double dt, const double *w, double *t)
 {
-    int k;
+    int k, j;
+    double dz;
     if (!t) return SEGREMIX_ERR_NULL;
     if (nz < 1) return SEGREMIX_ERR_SIZE;
     if (segremix__overlap(w, ((size_t)nz + 1) * sizeof(double), t, (size_t)nz * sizeof(double)))
         return SEGREMIX_ERR_ALIAS;
     if (!(h >= 0.0) || !segremix__finite(h)) return SEGREMIX_ERR_DEPTH;
     if (!(dt >= 0.0) || !segremix__finite(dt)) return SEGREMIX_ERR_DT;
-    if (w) {
-        for (k = 1; k < nz; k++) if (!segremix__finite(w[k])) return SEGREMIX_ERR_W;
-        for (k = 0; k < nz && h > 0.0; k++) {
-            double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
-            if (!(h / (double)nz + dt * (wr - wl) > 0.0)) return SEGREMIX_ERR_W;
-        }
+    /* the thickness test of segremix_step itself (segremix__bad_w), then the same
+       expressions branch-free: the walls' faces enter as 0.0 */
+    if (w && segremix__bad_w(nz, h, dt, w, 1)) return SEGREMIX_ERR_W;
+    dz = h / (double)nz;
+    if (!w || nz == 1) {
+        for (k = 0; k < nz; k++) t[k] = dz + dt * (0.0 - 0.0);
+        return SEGREMIX_OK;
     }
-    for (k = 0; k < nz; k++) {
-        double wl = (w && k > 0) ? w[k] : 0.0, wr = (w && k + 1 < nz) ? w[k + 1] : 0.0;
-        t[k] = h / (double)nz + dt * (wr - wl);
-    }
+    t[0] = dz + dt * (w[1] - 0.0);
+    for (k = 1; k + SEGREMIX__B < nz; k += SEGREMIX__B) /* (blocks: vectorised at -O2) */
+        for (j = 0; j < SEGREMIX__B; j++) t[k + j] = dz + dt * (w[k + j + 1] - w[k + j]);
+    for (; k + 1 < nz; k++) t[k] = dz + dt * (w[k + 1] - w[k]);
+    t[nz - 1] = dz + dt * (0.0 - w[nz - 1]);
     return SEGREMIX_OK;
 }
 

@@ -682,6 +682,69 @@ static void bad_exact(void)
 }
 #endif
 
+#ifndef SEGREMIX_NO_HOST
+/* The thickness test is one function (segremix__bad_w) behind segremix_step and
+   segremix_layer_thickness, and since it runs in blocks on the bits for contiguous faces,
+   this holds both to its plain statement below, face by face, on random and extreme w
+   (layers of thickness exactly 0, -0, the smallest subnormal, negative; NaN and Inf
+   faces; h = 0, subnormal, 1; dt = 0, 1, 1e300), and layer_thickness's t to the
+   statement's own expression bit for bit. */
+static int ref_bad_w(int nz, double h, double dt, const double *w)
+{
+    int k, nonfinite = 0, thin = 0;
+    for (k = 1; k < nz; k++) nonfinite |= !(w[k] - w[k] == 0.0);
+    for (k = 0; k < nz; k++) {
+        double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
+        thin |= !(h / (double)nz + dt * (wr - wl) > 0.0);
+    }
+    return nonfinite || (h > 0.0 && thin);
+}
+
+static void thickness_agree(void)
+{
+    static const double hs[4] = {1.0, 0.0, 4.9e-324, 1e-300}, dts[3] = {1.0, 0.0, 1e300};
+    double w[42], t[41], tr[41], phi[41], work[41 * 40];
+    segremix_params p = segremix_params_default(1.0, 0.1);
+    unsigned long long x = 0x9e3779b97f4a7c15ull;
+    long n, bad = 0, badw = 0, badt = 0, errs = 0;
+    int k;
+    CHECK(segremix_work_size(40) <= sizeof work, "thickness_agree: the workspace holds nz = 40");
+    for (n = 0; n < 20000; n++) {
+        int nz = 1 + (int)(n % 40), rc, rs, want;
+        double h = hs[(n / 40) % 4], dt = dts[(n / 160) % 3], dz = h / nz;
+        for (k = 0; k <= nz; k++) {
+            x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+            switch (x % 16) { /* a face a whole layer (or exactly 0, -0, a subnormal) off */
+            case 0: w[k] = k > 0 ? w[k - 1] - dz / (dt > 0.0 ? dt : 1.0) : 0.0; break;
+            case 1: w[k] = k > 0 ? w[k - 1] : 0.0; break;
+            case 2: w[k] = -0.0; break;
+            case 3: w[k] = 4.9e-324; break;
+            case 4: w[k] = (x >> 8) % 2 ? 1.0 / 0.0 : -1.0 / 0.0; break;
+            case 5: w[k] = (x >> 8) % 2 ? (0.0 / 0.0) : -1e308; break;
+            case 6: w[k] = k > 0 ? w[k - 1] - 2.0 * dz / (dt > 0.0 ? dt : 1.0) : 0.0; break;
+            default: w[k] = (((double)(x >> 11) / 9007199254740992.0) - 0.5) * 0.1 / nz;
+            }
+        }
+        if (n % 2) w[0] = w[nz] = 0.0; /* (the walls' faces are ignored: any value) */
+        want = ref_bad_w(nz, h, dt, w);
+        rc = segremix_layer_thickness(nz, h, dt, w, t);
+        for (k = 0; k < nz; k++) {
+            double wl = k > 0 ? w[k] : 0.0, wr = k + 1 < nz ? w[k + 1] : 0.0;
+            tr[k] = h / (double)nz + dt * (wr - wl);
+            phi[k] = 0.5;
+        }
+        rs = segremix_step(&p, nz, h, dt, phi, w, work);
+        badt += (rc == SEGREMIX_ERR_W) != want || (rc == SEGREMIX_OK && memcmp(t, tr, (size_t)nz * sizeof(double)));
+        badw += (rs == SEGREMIX_ERR_W) != want;
+        errs += rc != SEGREMIX_OK && rc != SEGREMIX_ERR_W;
+        bad += want;
+    }
+    CHECK(badt == 0 && errs == 0, "layer_thickness agrees with the plain thickness test and formula on 20000 random w (%ld differ, %ld other codes)", badt, errs);
+    CHECK(badw == 0, "segremix_step returns ERR_W exactly where the plain thickness test fails (%ld of 20000 differ)", badw);
+    CHECK(bad > 2000 && bad < 18000, "the random w are bad about half the time (%ld of 20000)", bad);
+}
+#endif
+
 int main(int argc, char **argv)
 {
     int core_only = 0;
@@ -698,6 +761,7 @@ int main(int argc, char **argv)
        the helpers test NaN by comparisons, which -ffinite-math-only folds away */
 #ifndef SEGREMIX_NO_HOST
     if (!core_only) bad_host();
+    if (!core_only) thickness_agree();
 #endif
 #ifndef SEGREMIX_NO_EXACT
     if (!core_only) bad_exact();

@@ -1705,8 +1705,10 @@ static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff
     if (s == 1 && nz > SEGREMIX__B + 1) {
         /* contiguous faces: the same tests in blocks of a fixed length, the thickness on its
            bits (t > 0 exactly when bits(t) - 1 < bits(+Inf): NaN, -0 and negatives wrap
-           above), so that they vectorise even at -O2 */
-        uint64_t a[SEGREMIX__B] = {0}, b[SEGREMIX__B] = {0}, K = SEGREMIX__TOP(0x7fefffffffffffffull);
+           above) and counted only where it counts (h > 0), both into one accumulator so
+           that the pass vectorises even at -O2 and keeps it in registers */
+        uint64_t K = SEGREMIX__TOP(0x7fefffffffffffffull);
+        const uint64_t on = h > 0.0 ? ~(uint64_t)0 : 0;
         int j;
         wb = w[1];
         acc = (segremix__bits(wb) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
@@ -1715,13 +1717,9 @@ static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff
             for (j = 0; j < SEGREMIX__B; j++) {
                 double wt = w[k + j];
                 uint64_t t = segremix__bits(dz + dt * (wt - w[k + j - 1])) - 1u;
-                a[j] |= (segremix__bits(wt) & 0x7ff0000000000000ull) + 0x0010000000000000ull;
-                b[j] |= t | (t + K);
+                acc |= ((segremix__bits(wt) & 0x7ff0000000000000ull) + 0x0010000000000000ull) |
+                       ((t | (t + K)) & on);
             }
-        for (j = 0; j < SEGREMIX__B; j++) {
-            acc |= a[j];
-            bad |= (int)(b[j] >> 63);
-        }
         wb = w[k - 1];
     }
     for (; k < nz; k++) {

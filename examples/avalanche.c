@@ -343,8 +343,12 @@ static int host_step(run *r, double dt)
         double hn = r->hn[i], *ci = r->ccn + (size_t)i * nz;
         segremix_stats st;
         int rc;
+        double dq;
         if (hn <= 0.0) { for (k = 0; k < nz; k++) ci[k] = 0.0; continue; } /* dry */
-        for (k = 0; k < nz; k++) r->div[k] = (r->fl[i + 1] - r->fl[i]) * r->f[k] / nz / r->dx;
+        /* one divide a column, not two a layer: layer k carries the share f[k]/nz of the
+           depth-integrated flux */
+        dq = (r->fl[i + 1] - r->fl[i]) / ((double)nz * r->dx);
+        for (k = 0; k < nz; k++) r->div[k] = dq * r->f[k];
         segremix_sigma_flux(nz, r->div, r->w);
         if (segremix_layer_thickness(nz, hn, dt, r->w, r->t) != SEGREMIX_OK) return -1;
         for (k = 0; k < nz; k++) {

@@ -146,6 +146,7 @@ help:
 	@echo '  make core-costs      figures of the core step quoted in the docs'
 	@echo '  make drift           mass change over 1e6 calls, long-double sums (also ends make bench)'
 	@echo '  make bench-parts     the kernel passes of one call timed one by one'
+	@echo '  make bench-shear     segremix_step with a shear w against w = NULL (T5), and the sigma helpers'
 	@echo '  make bench-optlevel  segremix_step at -O2, at -O3n (built at -O2) and at -O3n with SEGREMIX_KEEP_OPT_LEVEL'
 	@echo '  make bench-meanflux  ns per call of segremix_mean_flux; make check-meanflux its accuracy'
 	@echo '  make bench-kappa     the cost of kappa > 0 and of segremix_step_var'

@@ -27,6 +27,14 @@ $(BUILD)/bench/parts: tests/bench/parts.c $(HDR)
 bench-parts: $(BUILD)/bench/parts
 	./$(BUILD)/bench/parts
 
+# what a host's shear costs a call (T5) and the sigma host's helpers, alternated trials
+$(BUILD)/bench/shear: tests/bench/shear.c $(HDR)
+	@mkdir -p $(@D)
+	gcc -std=c99 -O2 -Wall -Wextra -I. $< -o $@ $(LDLIBS)
+.PHONY: bench-shear
+bench-shear: $(BUILD)/bench/shear
+	./$(BUILD)/bench/shear
+
 # the implementation's optimisation level under gcc: -O2, -O3 -march=native (built at -O2 by
 # the header's pragma) and the same with SEGREMIX_KEEP_OPT_LEVEL (its own -O3), side by side
 OPTL_UNIT := tests/bench/optlevel_unit.c

@@ -682,8 +682,9 @@ static void bad_exact(void)
 }
 #endif
 
-#ifndef SEGREMIX_NO_HOST
-/* The thickness test is one function (segremix__bad_w) behind segremix_step and
+#if !defined(SEGREMIX_NO_HOST) && !defined(__FAST_MATH__)
+/* (not in a -ffast-math unit, where the plain statement below would not be IEEE arithmetic)
+   The thickness test is one function (segremix__bad_w) behind segremix_step and
    segremix_layer_thickness, and since it runs in blocks on the bits for contiguous faces,
    this holds both to its plain statement below, face by face, on random and extreme w
    (layers of thickness exactly 0, -0, the smallest subnormal, negative; NaN and Inf
@@ -761,7 +762,9 @@ int main(int argc, char **argv)
        the helpers test NaN by comparisons, which -ffinite-math-only folds away */
 #ifndef SEGREMIX_NO_HOST
     if (!core_only) bad_host();
+#ifndef __FAST_MATH__
     if (!core_only) thickness_agree();
+#endif
 #endif
 #ifndef SEGREMIX_NO_EXACT
     if (!core_only) bad_exact();

@@ -103,8 +103,9 @@
      SEGREMIX_NO_COLUMNS      leave out the many-column step
      SEGREMIX_NO_VAR          leave out segremix_step_var (face-varying S and D)
      SEGREMIX_NO_DISPATCH     no run-time choice of AVX2 / AVX-512F copies of the sub-step
-                              kernel and the lanes' pivots (GCC/Clang on x86-64 only): the
-                              build's own code, the same bits, slower
+                              kernel, the lanes' pivots, the sigma remap and the w test
+                              (GCC/Clang on x86-64 only): the build's own code, the same
+                              bits, slower
                               (SEGREMIX_NO_VECTOR_EXTENSIONS: the same)
      SEGREMIX_KEEP_OPT_LEVEL  with GCC, compile the implementation at the unit's -O level;
                               by default an optimising unit (-O1, -O3, ...; not -Os) builds
@@ -1597,6 +1598,21 @@ static void segremix__faces(int n, double h, double *f)
     for (k = 0; k <= n; k++) f[k] = (double)k * d;
 }
 
+/* Forced inlining, for the bodies instantiated more than once (per width W, per
+   instruction set); and run-time dispatch: where GCC or Clang target x86-64, the bodies
+   are also compiled for AVX2 (and the lanes for AVX-512F) and chosen by a CPU check
+   (no state kept). No fused multiply-add is formed (the fp-contract pragmas above), so
+   every instruction set gives the bits of the plain code. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SEGREMIX__INLINE static inline __attribute__((always_inline))
+#else
+#define SEGREMIX__INLINE static
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && \
+    !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && !defined(SEGREMIX_NO_DISPATCH)
+#define SEGREMIX__DISPATCH 1
+#endif
+
 /* The host's sigma remap of one column: src (nz values, as given) on the intermediate
    layers of segremix_step's w, averaged onto the uniform layers in x and brought into
    [0,1] there (segremix__take_in's bound: its test made in the same pass).
@@ -1609,9 +1625,10 @@ static void segremix__faces(int n, double h, double *f)
    branch, vectorised, uniform data kept bit for bit (the test |dt w_k| <= dz in the same
    pass: where it fails, x is written again). Otherwise the general remap above.
    tmp: nz+1 doubles, fa: nz+1 doubles; src and x distinct. */
-static void segremix__sigma(int nz, double dz, double dt, const double *w, ptrdiff_t ws,
-                            const double *SEGREMIX__RESTRICT src, double *SEGREMIX__RESTRICT x,
-                            double *SEGREMIX__RESTRICT tmp, double *fa)
+SEGREMIX__INLINE void segremix__sigma_k(int nz, double dz, double dt, const double *w,
+                                        ptrdiff_t ws, const double *SEGREMIX__RESTRICT src,
+                                        double *SEGREMIX__RESTRICT x,
+                                        double *SEGREMIX__RESTRICT tmp, double *fa)
 {
     int k, j, far = 0;
     double id = 1.0 / dz;
@@ -1677,6 +1694,26 @@ static void segremix__sigma(int nz, double dz, double dt, const double *w, ptrdi
     segremix__take_in(nz, x, 1);
 }
 
+#define SEGREMIX__SIGMA_ARGS int nz, double dz, double dt, const double *w, ptrdiff_t ws, \
+    const double *SEGREMIX__RESTRICT src, double *SEGREMIX__RESTRICT x,                  \
+    double *SEGREMIX__RESTRICT tmp, double *fa
+#ifdef SEGREMIX__DISPATCH
+__attribute__((target("avx2"))) static void segremix__sigma_avx2(SEGREMIX__SIGMA_ARGS)
+{
+    segremix__sigma_k(nz, dz, dt, w, ws, src, x, tmp, fa);
+}
+#endif
+static void segremix__sigma(SEGREMIX__SIGMA_ARGS)
+{
+#ifdef SEGREMIX__DISPATCH
+    if (__builtin_cpu_supports("avx2")) {
+        segremix__sigma_avx2(nz, dz, dt, w, ws, src, x, tmp, fa);
+        return;
+    }
+#endif
+    segremix__sigma_k(nz, dz, dt, w, ws, src, x, tmp, fa);
+}
+
 /* Nonzero when any of n values at stride s is NaN, Inf or outside [0,1] by more than
    tol. The usual case (all in [+0, 1 + tol]) is one integer pass; only otherwise (a
    negative value, even -0 or -1e-12) the exact test runs. */
@@ -1694,7 +1731,7 @@ static int segremix__bad_phi(int n, const double *phi, ptrdiff_t s, double tol)
 /* Nonzero when w (nz+1 faces at stride s) is bad for a column of depth h: an interior
    face not finite, or an intermediate layer thickness dz + dt (w_{k+1} - w_k) not > 0.
    The one thickness test of every entry point. */
-static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff_t s)
+SEGREMIX__INLINE int segremix__bad_w_k(int nz, double h, double dt, const double *w, ptrdiff_t s)
 {
     int k, bad = 0;
     double dz = h / (double)nz, wb = 0.0;
@@ -1731,6 +1768,22 @@ static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff
     if (acc >> 63) return 1;
     bad |= !(dz + dt * (0.0 - wb) > 0.0); /* the top layer */
     return h > 0.0 && nz > 1 && bad;
+}
+
+#ifdef SEGREMIX__DISPATCH
+__attribute__((target("avx2"))) static int segremix__bad_w_avx2(int nz, double h, double dt,
+                                                                const double *w, ptrdiff_t s)
+{
+    return segremix__bad_w_k(nz, h, dt, w, s);
+}
+#endif
+/* (the same test compiled for AVX2 too, as segremix__sigma) */
+static int segremix__bad_w(int nz, double h, double dt, const double *w, ptrdiff_t s)
+{
+#ifdef SEGREMIX__DISPATCH
+    if (__builtin_cpu_supports("avx2")) return segremix__bad_w_avx2(nz, h, dt, w, s);
+#endif
+    return segremix__bad_w_k(nz, h, dt, w, s);
 }
 
 /* The tests of one column (depth, phi, w), shared by segremix_step and the columns. */
@@ -1843,11 +1896,6 @@ static void segremix__equilibrium(int nz, double z0, double kappa, double *phi, 
    SEGREMIX__B*ceil(nz/B) layers (the padding holds zeros, and is never read back), and a
    value array has one guard layer below layer 0. */
 #define SEGREMIX__MAXW 16 /* the widest W instantiated */
-#if defined(__GNUC__) || defined(__clang__)
-#define SEGREMIX__INLINE static inline __attribute__((always_inline))
-#else
-#define SEGREMIX__INLINE static
-#endif
 
 /* Godunov flux of g(phi) = phi (phi - 1) (f = S g) at a face with phi a below, b above:
    the minimum of g over [a,b] when a <= b, the larger end value otherwise. Both cases are
@@ -2610,8 +2658,8 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *X,
 #endif
 
 /* The kernel's sub-steps for W = 1 and for W = SEGREMIX__MAXW lanes, compiled for the
-   build's instruction set and, where GCC or Clang targets x86-64, also for AVX2 and
-   AVX-512F, chosen at run time by a CPU check (no state kept). No fused multiply-add is
+   build's instruction set and, where GCC or Clang targets x86-64 (SEGREMIX__DISPATCH), also
+   for AVX2 and AVX-512F, chosen at run time by a CPU check (no state kept). No fused multiply-add is
    formed (the fp-contract pragmas above), so every instruction set gives the bits of the
    plain code: the choice changes the speed only. SEGREMIX_NO_DISPATCH (or
    SEGREMIX_NO_VECTOR_EXTENSIONS) keeps the build's own code only. */
@@ -2630,9 +2678,7 @@ typedef void (*segremix__sub_fn)(int nz, int nsub, const double *CB, double kap,
     }
 SEGREMIX__SUB_FN(segremix__sub1_base, 1, )
 SEGREMIX__SUB_FN(segremix__subw_base, SEGREMIX__MAXW, )
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && \
-    !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && !defined(SEGREMIX_NO_DISPATCH)
-#define SEGREMIX__DISPATCH 1
+#ifdef SEGREMIX__DISPATCH
 /* one column: blocks of 4 layers fill an AVX2 register; AVX-512 adds nothing there */
 SEGREMIX__SUB_FN(segremix__sub1_avx2, 1, __attribute__((target("avx2"))))
 SEGREMIX__SUB_FN(segremix__subw_avx2, SEGREMIX__MAXW, __attribute__((target("avx2"))))

@@ -5434,7 +5434,10 @@ SEGREMIX__PRECISE_END
                          segremix_mean_flux with kappa > 0 takes Sommerfeld's series
                          where the layer lies well inside (closed-form cumulants); the
                          kappa > 0 steady state keeps its mean for kappa within 1e-15 of
-                         1 and for means below 1e-73 (found by fuzz_meanflux). The
+                         1 and for means below 1e-73 (found by fuzz_meanflux); the sigma
+                         remap in one pass and, with the w test, dispatched to AVX2 (a
+                         shear costs a call 1.22x the call without, was 1.36x);
+                         segremix_layer_thickness runs segremix_step's own w test. The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

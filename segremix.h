@@ -2658,10 +2658,10 @@ static void segremix__order2(int nz, double c, double r, int nsub, double *X,
 #endif
 
 /* The kernel's sub-steps for W = 1 and for W = SEGREMIX__MAXW lanes, compiled for the
-   build's instruction set and, where GCC or Clang targets x86-64 (SEGREMIX__DISPATCH), also
-   for AVX2 and AVX-512F, chosen at run time by a CPU check (no state kept). No fused multiply-add is
-   formed (the fp-contract pragmas above), so every instruction set gives the bits of the
-   plain code: the choice changes the speed only. SEGREMIX_NO_DISPATCH (or
+   build's instruction set and, where GCC or Clang targets x86-64 (SEGREMIX__DISPATCH),
+   also for AVX2 and AVX-512F, chosen at run time by a CPU check (no state kept). No fused
+   multiply-add is formed (the fp-contract pragmas above), so every instruction set gives
+   the bits of the plain code: the choice changes the speed only. SEGREMIX_NO_DISPATCH (or
    SEGREMIX_NO_VECTOR_EXTENSIONS) keeps the build's own code only. */
 typedef void (*segremix__sub_fn)(int nz, int nsub, const double *CB, double kap, double ps,
                                  int seg, int dif, double *X, double *G, double *Q,

@@ -251,6 +251,23 @@ static void speed(const char *svgpath, const char *build)
     }
 }
 
+/* the least of n alternated trials of calls calls each, methods ms[0..nms-1], ns per
+   cell-update: on a shared machine the least of many short alternated trials moves by a few
+   per cent where the median of a few long ones moves by tens (T5's ratio, stop 15) */
+static void least(scene *s, const int *ms, int nms, int n, int calls, double *best)
+{
+    int a, r;
+    double cells = (double)s->nz * (double)s->ncol;
+    for (a = 0; a < nms; a++) best[a] = 1e30;
+    for (r = 0; r < n; r++)
+        for (a = 0; a < nms; a++) {
+            double t0 = cpu_now(), e;
+            run(s, ms[a], calls);
+            e = (cpu_now() - t0) / (calls * cells) * 1e9;
+            if (e < best[a]) best[a] = e;
+        }
+}
+
 /* the three targets, each ratio measured side by side in one run */
 static void targets(const char *build)
 {
@@ -267,13 +284,18 @@ static void targets(const char *build)
     }
     {
         scene s;
-        int ms[3] = {M_STEP, M_PLAIN, M_STEPW};
+        int ms[2] = {M_STEP, M_PLAIN};
         scene_init(&s, 20, 1, 1e-3, 0);
-        measure(&s, ms, 3, med, spr);
+        measure(&s, ms, 2, med, spr);
         printf("T1b segremix_step vs plain, nz = 20, dt = 1e-3, one column: step %.3f ns (%.0f%%), plain %.3f ns (%.0f%%): plain/step = %.2f (target >= 2)\n",
                med[0], 100 * spr[0], med[1], 100 * spr[1], med[1] / med[0]);
-        printf("T5 segremix_step with a shear w against w = NULL, nz = 20: %.3f ns (%.0f%%) against %.3f ns: ratio %.2f (target <= 1.3)\n",
-               med[2], 100 * spr[2], med[0], med[2] / med[0]);
+        {
+            int m5[2] = {M_STEP, M_STEPW};
+            double b5[2];
+            least(&s, m5, 2, 401, 1000, b5);
+            printf("T5 segremix_step with a shear w against w = NULL, nz = 20: %.3f ns against %.3f ns (the least of 401 alternated trials of 1000 calls): ratio %.2f (target <= 1.3)\n",
+                   b5[1], b5[0], b5[1] / b5[0]);
+        }
         scene_free(&s);
     }
     {

@@ -5436,7 +5436,8 @@ SEGREMIX__PRECISE_END
                          kappa > 0 steady state keeps its mean for kappa within 1e-15 of
                          1 and for means below 1e-73 (found by fuzz_meanflux); the sigma
                          remap in one pass and, with the w test, dispatched to AVX2 (a
-                         shear costs a call 1.22x the call without, was 1.36x);
+                         shear costs a call 1.22-1.26x the call without, was 1.35-1.45x,
+                         make bench-shear);
                          segremix_layer_thickness runs segremix_step's own w test. The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;

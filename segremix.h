@@ -4169,32 +4169,59 @@ static double segremix__mf_G(int kind, double alpha, double z)
     return z;
 }
 
-/* gv[k] = u/ubar of BAGNOLD at 12 depths below the surface y[k] >= 0, (5/3)(1 - y^{3/2}):
+/* y^{3/2} for BAGNOLD's u/ubar = (5/3)(1 - y^{3/2}) at depths y >= 0 below the surface:
    two square roots an instruction where GCC or Clang targets SSE2 and SEGREMIX_SQRT is
-   libm's (the same bits: a square root is correctly rounded either way; without
-   -fno-math-errno neither compiler vectorises sqrt). Measured (make bench-meanflux,
-   kappa = 0, z0 0.03..1): 306 -> 274 ns a call. */
+   libm's, four where the CPU has AVX (SEGREMIX__DISPATCH; the same bits: a square root is
+   correctly rounded either way; without -fno-math-errno neither compiler vectorises
+   sqrt). The square roots bound the cost of BAGNOLD's split panels (about 1.4 ns a
+   double two at a time here, 0.7 four at a time). Measured (make bench-meanflux,
+   kappa = 0, z0 0.03..1): 306 -> 274 ns a call with SSE2. */
 #if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && \
     !defined(SEGREMIX_NO_VECTOR_EXTENSIONS) && defined(SEGREMIX__SQRT_LIBM)
 #define SEGREMIX__SQRTPD 1
 typedef double segremix__v2d __attribute__((vector_size(16)));
 #endif
-static void segremix__mf_bag12(const double *y, double *gv)
+/* p[k] = y[k]^{3/2} on n (a multiple of 4) doubles y >= 0 */
+#if defined(SEGREMIX__SQRTPD) && defined(SEGREMIX__DISPATCH)
+typedef double segremix__v4d __attribute__((vector_size(32)));
+__attribute__((target("avx"))) static void segremix__mf_y32_avx(int n, const double *y, double *p)
 {
     int k;
+    for (k = 0; k < n; k += 4) {
+        segremix__v4d a, b;
+        memcpy(&a, y + k, sizeof a);
+        b = a * __builtin_ia32_sqrtpd256(a);
+        memcpy(p + k, &b, sizeof b);
+    }
+}
+#endif
+static void segremix__mf_y32(int n, const double *y, double *p)
+{
+    int k;
+#if defined(SEGREMIX__SQRTPD) && defined(SEGREMIX__DISPATCH)
+    if (__builtin_cpu_supports("avx")) {
+        segremix__mf_y32_avx(n, y, p);
+        return;
+    }
+#endif
 #ifdef SEGREMIX__SQRTPD
-    for (k = 0; k < 12; k += 2) {
+    for (k = 0; k < n; k += 2) {
         segremix__v2d a, b;
         memcpy(&a, y + k, sizeof a);
-        b = __builtin_ia32_sqrtpd(a);
-        b = a * b;
-        a[0] = (5.0 / 3.0) * (1.0 - b[0]);
-        a[1] = (5.0 / 3.0) * (1.0 - b[1]);
-        memcpy(gv + k, &a, sizeof a);
+        b = a * __builtin_ia32_sqrtpd(a);
+        memcpy(p + k, &b, sizeof b);
     }
 #else
-    for (k = 0; k < 12; k++) gv[k] = (5.0 / 3.0) * (1.0 - y[k] * SEGREMIX_SQRT(y[k]));
+    for (k = 0; k < n; k++) p[k] = y[k] * SEGREMIX_SQRT(y[k]);
 #endif
+}
+
+static void segremix__mf_bag12(const double *y, double *gv)
+{
+    double p[12];
+    int k;
+    segremix__mf_y32(12, y, p);
+    for (k = 0; k < 12; k++) gv[k] = (5.0 / 3.0) * (1.0 - p[k]);
 }
 
 /* e^x (x <= 0; 0 below -708), e^x - 1 (0 <= x <= 700) and ln(1 + x) (x >= 0, finite) in place
@@ -4316,7 +4343,7 @@ static void segremix__mf_vmath(int which, int n, double *a)
    w~ = e^{xs} sigma(x)(1 - sigma(x)) = r / (1 + e^-x)^2 with r = e^{-(x - xs)}.
    Per panel: the nodes (o, weight, g, r) first, then one loop of sums without calls. */
 static void segremix__mf_side(int kind, double alpha, double z0, double zs, double dir,
-                              double len, double emxs, double *s)
+                              double len, double emxs, int j0, double *s)
 {
     int j, k;
     int surf_end = dir > 0.0 ? 1 : (zs >= 1.0 ? -1 : 0); /* where the surface is, if at all */
@@ -4326,7 +4353,7 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
     int np = kind == SEGREMIX_PROFILE_BAGNOLD ? 5 : 4;
     const double *brk = np == 5 ? segremix__mf_brk5 : segremix__mf_brk4;
     const double *ex = np == 5 ? segremix__mf_ex5 : segremix__mf_ex4;
-    for (j = 0; j < np; j++) {
+    for (j = j0; j < np; j++) {
         double a = z0 * brk[j], b = z0 * brk[j + 1], l;
         double o[12], wt[12], gv[12], r[12];
         int tab = 1, map = 0;
@@ -4385,6 +4412,85 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
     s[0] += s0;
     s[1] += s1;
     s[2] += s2;
+}
+
+/* BAGNOLD's two sides of a split at the centre c (kappa = 0), both starting at x = 0, over
+   the standard panels that neither side shortens nor maps: there the nodes are the same
+   x on both sides and sigma, sigma (1 - sigma) are tabulated with the weights (px: x,
+   pa: weight sigma(x), pb: weight sigma (1 - sigma); from long double), so a node pair costs
+   two y^{3/2} and no divide. The sides' contributions go to s1 and s2 as segremix__mf_side
+   would add them (s[0]: above minus below; s[1], s[2]: both); returns the number of panels
+   done (the sides go on from there). With
+   g = (5/3)(1 - y^{3/2}), y = 1 - zeta = cu -+ z0 x above and below:
+   int g sigma above minus below is (5/3) sum pa (y_b^{3/2} - y_a^{3/2}). */
+static const double segremix__mf_px[60] = {
+    0.0092196828766403748, 0.047941371814762573, 0.11504866290284765, 0.20634102285669129, 0.31608425050090988, 0.43738329574426554,
+    0.56261670425573451, 0.68391574949909006, 0.79365897714330869, 0.88495133709715235, 0.95205862818523745, 0.99078031712335968,
+    1.0184393657532806, 1.0958827436295251, 1.2300973258056953, 1.4126820457133826, 1.6321685010018199, 1.874766591488531,
+    2.1252334085114688, 2.3678314989981804, 2.5873179542866174, 2.7699026741943045, 2.9041172563704749, 2.9815606342467191,
+    3.0460984143832017, 3.239706859073813, 3.5752433145142382, 4.0317051142834561, 4.5804212525045491, 5.1869164787213276,
+    5.8130835212786724, 6.4195787474954509, 6.9682948857165439, 7.4247566854857618, 7.760293140926187, 7.9539015856167978,
+    8.0921968287664043, 8.4794137181476259, 9.1504866290284763, 10.063410228566912, 11.160842505009098, 12.373832957442655,
+    13.626167042557345, 14.839157494990902, 15.936589771433088, 16.849513370971522, 17.520586281852374, 17.907803171233596,
+    18.165954291779528, 18.862944692665728, 20.070875932251258, 21.714138411420443, 23.689516509016379, 25.87289932339678,
+    28.12710067660322, 30.310483490983621, 32.285861588579557, 33.929124067748745, 35.137055307334272, 35.834045708220472,
+};
+static const double segremix__mf_pa[60] = {
+    0.011739466776605516, 0.026094101965219229, 0.037720018325352413, 0.045570148606100792, 0.049223768935940347, 0.048878247190398717,
+    0.045212991118208118, 0.039155286795951344, 0.031631497952367013, 0.023383665306478611, 0.014889750724228202, 0.0063865493448721647,
+    0.012517102984440245, 0.026789599282615442, 0.036204017830128062, 0.039782492566140609, 0.038183855189076542, 0.033134352377336689,
+    0.026576104373178609, 0.020000696774890074, 0.01421340799385803, 0.0094402055107180201, 0.0055555415405036329, 0.0022769595215948184,
+    0.0053527749310492241, 0.010078636719767164, 0.010903535818710671, 0.0088554010250823621, 0.0059228703991613275, 0.0034619910367711948,
+    0.0018557088126587426, 0.00094955111272990536, 0.00047763207219011638, 0.00023849693187238504, 0.00011393045929192468, 4.1415881561284389e-05,
+    7.2136612300393414e-05, 0.00011103366251691713, 8.496705972517095e-05, 4.3283467733801477e-05, 1.6601392533564934e-05, 5.266675211482292e-06,
+    1.5054143982895901e-06, 4.1944848998184008e-07, 1.2180105053955254e-07, 3.8516945993994116e-08, 1.3152656991573038e-08, 3.9393530302358847e-09,
+    5.4775178565217406e-09, 6.1845364962856331e-09, 2.7663325394469082e-09, 6.7883792590449632e-10, 1.0821543604382839e-10, 1.3008908063866144e-11,
+    1.3653803100819846e-12, 1.4415834528133312e-13, 1.7399030842809501e-14, 2.6505969382649607e-15, 5.2911578956366799e-16, 1.1625970046720358e-16,
+};
+static const double segremix__mf_pb[60] = {
+    0.0058967917368392617, 0.013359737856714068, 0.019943723490044283, 0.025127516856743248, 0.028469534439362908, 0.029700150652220137,
+    0.028803287690408547, 0.026023077031967219, 0.021781969621485178, 0.016552062201410589, 0.010743386894716878, 0.0046573401580925653,
+    0.0091959212160813118, 0.020078479467305139, 0.028015958153522248, 0.031992628116401273, 0.031939515139856739, 0.028727776718848758,
+    0.023741275160782272, 0.018287460551532728, 0.013219050925609887, 0.0088834938002977093, 0.0052669288947720461, 0.0021670600474182305,
+    0.0051098327357654945, 0.0096986869971235571, 0.010606463518089505, 0.0087010098835891541, 0.0058627735853010714, 0.0034427487745969758,
+    0.0018501801013932541, 0.00094800648551559869, 0.00047718292066998501, 0.00023835479948749539, 0.00011388190783741098, 4.1401337730741708e-05,
+    7.2114551235299805e-05, 0.00011101060556551563, 8.49580398893143e-05, 4.3281623482870822e-05, 1.6601156460722398e-05, 5.2666529452196575e-06,
+    1.5054125790647199e-06, 4.1944833928148935e-07, 1.2180103593534538e-07, 3.8516944140457613e-08, 1.3152656668039326e-08, 3.9393529644451416e-09,
+    5.4775177858558084e-09, 6.1845364565450384e-09, 2.766332534135206e-09, 6.78837925652476e-10, 1.0821543603825572e-10, 1.3008908063790673e-11,
+    1.3653803100811532e-12, 1.4415834528132323e-13, 1.7399030842809337e-14, 2.6505969382649555e-15, 5.291157895636677e-16, 1.1625970046720356e-16,
+};
+static int segremix__mf_pair(double z0, double c, double cu, double *s)
+{
+    int j, k, np = 0;
+    double sb = 0.0, sw = 0.0, sd = 0.0;
+    /* panel j is standard for a side of length len when it ends before len by at least
+       half its length (segremix__mf_side's rule; the last panel, [18, 36], when it ends
+       before len; the upper side's then is not mapped) */
+    for (j = 0; j < 5; j++) {
+        double b = z0 * segremix__mf_brk5[j + 1];
+        double hl = j < 4 ? 0.5 * z0 * (segremix__mf_brk5[j + 1] - segremix__mf_brk5[j]) : 0.0;
+        if (!(b < c && c - b >= hl && b < cu && cu - b >= hl)) break;
+        np++;
+    }
+    for (j = 0; j < np; j++) {
+        const double *px = segremix__mf_px + 12 * j, *pa = segremix__mf_pa + 12 * j;
+        const double *pb = segremix__mf_pb + 12 * j;
+        double y[24], p[24];
+        for (k = 0; k < 12; k++) {
+            y[k] = segremix__max(0.0, cu - z0 * px[k]); /* above */
+            y[12 + k] = cu + z0 * px[k];                 /* below */
+        }
+        segremix__mf_y32(24, y, p);
+        for (k = 0; k < 12; k++) {
+            sd += pa[k] * (p[12 + k] - p[k]);
+            sb += pb[k] * (p[k] + p[12 + k]);
+            sw += pb[k];
+        }
+    }
+    s[0] += (5.0 / 3.0) * z0 * sd;               /* above minus below */
+    s[1] += (5.0 / 3.0) * z0 * (2.0 * sw - sb); /* int g w~, both sides */
+    s[2] += 2.0 * z0 * sw;                      /* int w~, both sides */
+    return np;
 }
 
 /* ---- segremix_mean_flux with the asymmetric flux, 0 < kappa < 1 ----
@@ -5064,9 +5170,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
         if (lim || phibar >= 1.0) {
             /* the limit shapes: w proportional to e^{-zeta/z0} or e^{-(1-zeta)/z0}; with
                kappa, e^{-(1 - kappa)(1-zeta)/z0} at phibar = 1 (G ~ -ln(1-phi)/(1-kappa)) */
-            if (phibar < 0.5) segremix__mf_side(profile, alpha, z0, 0.0, 1.0, 1.0, 0.0, s1);
-            else if (p->kappa == 0.0) segremix__mf_side(profile, alpha, z0, 1.0, -1.0, 1.0, 0.0, s2);
-            else segremix__mf_side(profile, alpha, z0 / (1.0 - p->kappa), 1.0, -1.0, 1.0, 0.0, s2);
+            if (phibar < 0.5) segremix__mf_side(profile, alpha, z0, 0.0, 1.0, 1.0, 0.0, 0, s1);
+            else if (p->kappa == 0.0) segremix__mf_side(profile, alpha, z0, 1.0, -1.0, 1.0, 0.0, 0, s2);
+            else segremix__mf_side(profile, alpha, z0 / (1.0 - p->kappa), 1.0, -1.0, 1.0, 0.0, 0, s2);
             df = (s1[1] + s2[1]) / (s1[2] + s2[2]);
             f = phibar < 0.5 ? phibar * df : 1.0;
         } else if (p->kappa != 0.0) {
@@ -5124,15 +5230,16 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 return SEGREMIX_OK;
             }
             if (c <= 0.0) {
-                segremix__mf_side(profile, alpha, z0, 0.0, 1.0, 1.0, SEGREMIX_EXP(-(-a - dL)), s1);
+                segremix__mf_side(profile, alpha, z0, 0.0, 1.0, 1.0, SEGREMIX_EXP(-(-a - dL)), 0, s1);
                 f = s1[0];
             } else if (c >= 1.0 - tol) {
                 /* x at the surface (c - 1)/z0 = -b + dL, >= -1/2 */
-                segremix__mf_side(profile, alpha, z0, 1.0, -1.0, 1.0, SEGREMIX_EXP(-(dL - b)), s2);
+                segremix__mf_side(profile, alpha, z0, 1.0, -1.0, 1.0, SEGREMIX_EXP(-(dL - b)), 0, s2);
                 f = 1.0 - s2[0];
             } else {
-                segremix__mf_side(profile, alpha, z0, c, 1.0, cu, 1.0, s1);
-                segremix__mf_side(profile, alpha, z0, c, -1.0, c, 1.0, s2);
+                int j0 = profile == SEGREMIX_PROFILE_BAGNOLD ? segremix__mf_pair(z0, c, cu, s1) : 0;
+                segremix__mf_side(profile, alpha, z0, c, 1.0, cu, 1.0, j0, s1);
+                segremix__mf_side(profile, alpha, z0, c, -1.0, c, 1.0, j0, s2);
                 f = segremix__mf_G(profile, alpha, c) + s1[0] - s2[0];
             }
             df = (s1[1] + s2[1]) / (s1[2] + s2[2]);

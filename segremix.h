@@ -4288,54 +4288,101 @@ static SEGREMIX__MF_T segremix__mf_from(SEGREMIX__MF_I b)
 #define SEGREMIX__MF_MASK(c) (0 - (unsigned long long)(c))
 #endif
 
+/* The loop of segremix__mf_vmath for T (a double or a vector of N of them), I (its bits as
+   integers), BITS and FROM (a T as I and back), MASK (all ones where a comparison holds):
+   one source for the SSE2 vectors, the plain doubles and the AVX2 vectors. */
+#define SEGREMIX__MF_VMATH_LOOP(T_, I_, N_, BITS_, FROM_, MASK_)                                     \
+    for (i = 0; i < n; i += N_) {                                                                    \
+        T_ x, t, k, r, p, sc, y;                                                                     \
+        memcpy(&x, a + i, sizeof x);                                                                 \
+        if (which < 2) {                                                                             \
+            t = x * 1.4426950408889634 + SEGREMIX__MF_SHIFT;                                         \
+            k = t - SEGREMIX__MF_SHIFT;                                                              \
+            r = (x - k * ln2hi) - k * ln2lo;                                                         \
+            SEGREMIX__MF_EXPPOLY(T_, r, p);                                                          \
+            sc = FROM_((BITS_(t) + 1023) << 52);                                                     \
+            if (which == 0)                                                                          \
+                y = FROM_(BITS_(sc + sc * p) & MASK_(x >= -708.0));                                  \
+            else                                                                                     \
+                y = (sc - 1.0) + sc * p;                                                             \
+        } else {                                                                                     \
+            T_ u = 1.0 + x, c = (x - (u - 1.0)) / u, m, f, sv, z, z2, z4, R;                         \
+            I_ b = BITS_(u), big;                                                                    \
+            /* the exponent of u as a double, exactly: 2^52 + e - 2^52 */                            \
+            k = FROM_(((b >> 52) & 0x7ff) | 0x4330000000000000ULL) - (4503599627370496.0 + 1023.0);  \
+            m = FROM_((b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);                          \
+            big = MASK_(m > 1.4142135623730951);                                                     \
+            m = m * FROM_((big & 0x3fe0000000000000ULL) | (~big & 0x3ff0000000000000ULL));           \
+            k = k + FROM_(big & 0x3ff0000000000000ULL);                                              \
+            f = m - 1.0;                                                                             \
+            sv = f / (2.0 + f);                                                                      \
+            z = sv * sv;                                                                             \
+            z2 = z * z;                                                                              \
+            z4 = z2 * z2;                                                                            \
+            R = z * (((1.0 / 3 + z * (1.0 / 5)) + z2 * (1.0 / 7 + z * (1.0 / 9))) +                  \
+                     z4 * ((1.0 / 11 + z * (1.0 / 13)) + z2 * (1.0 / 15 + z * (1.0 / 17))) +         \
+                     (z4 * z4) * ((1.0 / 19 + z * (1.0 / 21)) + z2 * (1.0 / 23)));                   \
+            y = k * ln2hi + ((k * ln2lo + c) + (2.0 * sv + 2.0 * sv * R));                           \
+        }                                                                                            \
+        memcpy(a + i, &y, sizeof y);                                                                 \
+    }
+
 /* which: 0 e^x, 1 e^x - 1, 2 ln(1 + x) */
-static void segremix__mf_vmath(int which, int n, double *a)
+#ifndef SEGREMIX__MF_LIBM
+static void segremix__mf_vmath_k(int which, int n, double *a)
 {
     const double ln2hi = 6.93147180369123816490e-01, ln2lo = 1.90821492927058770002e-10;
     int i;
+    SEGREMIX__MF_VMATH_LOOP(SEGREMIX__MF_T, SEGREMIX__MF_I, SEGREMIX__MF_N, segremix__mf_bits,
+                            segremix__mf_from, SEGREMIX__MF_MASK);
+}
+#endif
+#if defined(SEGREMIX__MFV) && defined(SEGREMIX__DISPATCH)
+/* the same with four lanes where the CPU has AVX2 (no fused multiply-add is formed: the
+   same bits) */
+#define SEGREMIX__MF_AVX2 1
+typedef double segremix__vd4 __attribute__((vector_size(32)));
+typedef unsigned long long segremix__vi4 __attribute__((vector_size(32)));
+__attribute__((target("avx2"))) static inline segremix__vi4 segremix__mf_bits4(segremix__vd4 v)
+{
+    segremix__vi4 b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+__attribute__((target("avx2"))) static inline segremix__vd4 segremix__mf_from4(segremix__vi4 b)
+{
+    segremix__vd4 v;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
+#define SEGREMIX__MF_MASK4(c) ((segremix__vi4)(c))
+__attribute__((target("avx2"))) static void segremix__mf_vmath_avx2(int which, int n, double *a)
+{
+    const double ln2hi = 6.93147180369123816490e-01, ln2lo = 1.90821492927058770002e-10;
+    int i;
+    SEGREMIX__MF_VMATH_LOOP(segremix__vd4, segremix__vi4, 4, segremix__mf_bits4,
+                            segremix__mf_from4, SEGREMIX__MF_MASK4);
+}
+#endif
+static void segremix__mf_vmath(int which, int n, double *a)
+{
 #ifdef SEGREMIX__MF_LIBM
+    int i;
     for (i = 0; i < n; i++)
         a[i] = which == 0 ? (a[i] >= -708.0 ? SEGREMIX_EXP(a[i]) : 0.0)
                           : (which == 1 ? SEGREMIX_EXPM1(a[i]) : SEGREMIX_LOG1P(a[i]));
-    (void)ln2hi;
-    (void)ln2lo;
     return;
-#endif
-    for (i = 0; i < n; i += SEGREMIX__MF_N) {
-        SEGREMIX__MF_T x, t, k, r, p, sc, y;
-        memcpy(&x, a + i, sizeof x);
-        if (which < 2) {
-            t = x * 1.4426950408889634 + SEGREMIX__MF_SHIFT;
-            k = t - SEGREMIX__MF_SHIFT;
-            r = (x - k * ln2hi) - k * ln2lo;
-            SEGREMIX__MF_EXPPOLY(SEGREMIX__MF_T, r, p);
-            sc = segremix__mf_from((segremix__mf_bits(t) + 1023) << 52);
-            if (which == 0)
-                y = segremix__mf_from(segremix__mf_bits(sc + sc * p) &
-                                      SEGREMIX__MF_MASK(x >= -708.0));
-            else
-                y = (sc - 1.0) + sc * p;
-        } else {
-            SEGREMIX__MF_T u = 1.0 + x, c = (x - (u - 1.0)) / u, m, f, sv, z, z2, z4, R;
-            SEGREMIX__MF_I b = segremix__mf_bits(u), big;
-            /* the exponent of u as a double, exactly: 2^52 + e - 2^52 */
-            k = segremix__mf_from(((b >> 52) & 0x7ff) | 0x4330000000000000ULL) - (4503599627370496.0 + 1023.0);
-            m = segremix__mf_from((b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
-            big = SEGREMIX__MF_MASK(m > 1.4142135623730951);
-            m = m * segremix__mf_from((big & 0x3fe0000000000000ULL) | (~big & 0x3ff0000000000000ULL));
-            k = k + segremix__mf_from(big & 0x3ff0000000000000ULL);
-            f = m - 1.0;
-            sv = f / (2.0 + f);
-            z = sv * sv;
-            z2 = z * z;
-            z4 = z2 * z2;
-            R = z * (((1.0 / 3 + z * (1.0 / 5)) + z2 * (1.0 / 7 + z * (1.0 / 9))) +
-                     z4 * ((1.0 / 11 + z * (1.0 / 13)) + z2 * (1.0 / 15 + z * (1.0 / 17))) +
-                     (z4 * z4) * ((1.0 / 19 + z * (1.0 / 21)) + z2 * (1.0 / 23)));
-            y = k * ln2hi + ((k * ln2lo + c) + (2.0 * sv + 2.0 * sv * R));
-        }
-        memcpy(a + i, &y, sizeof y);
+#else
+#ifdef SEGREMIX__MF_AVX2
+    if (__builtin_cpu_supports("avx2")) {
+        int n4 = n / 4 * 4;
+        segremix__mf_vmath_avx2(which, n4, a);
+        if (n4 < n) segremix__mf_vmath_k(which, n - n4, a + n4);
+        return;
     }
+#endif
+    segremix__mf_vmath_k(which, n, a);
+#endif
 }
 
 /* One side of the split: zeta = zs + dir o, o in [0, len], x = xs + o/z0 (xs >= -1/2),

@@ -4599,9 +4599,11 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
     if (map > 0) {
         /* above, the panel ending at the surface: sg = t_e - t = l sy; the argument of the
            log1p is that of y = 1 - zeta = z0 [G(x) - G(x_t)], from the surface */
-        double eml = SEGREMIX_EXP(-len);
+        double eml = SEGREMIX_EXP(-len), ex1[12];
+        for (k = 0; k < 12; k++) ex1[k] = l * segremix__mf_sy[k];
+        segremix__mf_vmath(1, 12, ex1); /* e^sg - 1, 0 <= sg <= 36 */
         for (k = 0; k < 12; k++) {
-            double sg = l * segremix__mf_sy[k], e1 = SEGREMIX_EXPM1(sg), E = ett * (1.0 + e1);
+            double sg = l * segremix__mf_sy[k], e1 = ex1[k], E = ett * (1.0 + e1);
             double d1 = 1.0 + omk * E, d2 = 1.0 + E, inv = 1.0 / (d1 * d2);
             wt[k] = l * segremix__mf_sw[k];
             r[k] = eml * (1.0 + e1); /* e^{sg - len} */
@@ -4648,11 +4650,14 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
             }
         } else if (map == 0) {
             /* symmetric nodes: e^{-l x_{11-k}} = e^{-l} / e^{-l x_k} */
-            double ea = SEGREMIX_EXP(-ra), eL = SEGREMIX_EXP(-l);
+            double ev[8];
+            for (k = 0; k < 6; k++) ev[k] = -l * segremix__mf_x[k];
+            ev[6] = -ra;
+            ev[7] = -l;
+            segremix__mf_vmath(0, 8, ev); /* as segremix__mf_side */
             for (k = 0; k < 6; k++) {
-                double e = SEGREMIX_EXP(-l * segremix__mf_x[k]);
-                r[k] = ea * e;
-                r[11 - k] = ea * (eL / e);
+                r[k] = ev[6] * ev[k];
+                r[11 - k] = ev[6] * (ev[7] / ev[k]);
             }
             for (k = 0; k < 12; k++)
                 em[k] = tau[k] < 0.6931471805599453 ? -SEGREMIX_EXPM1(-tau[k]) : 1.0 - r[k];
@@ -4703,10 +4708,10 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
             for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * (c0 - l1[k]));
         else
             for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * ((c0 + tau[k]) + l1[k]));
-    } else if (q->fastlog)
-        for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * SEGREMIX_LOG(1.0 + arg[k]));
-    else
-        for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * SEGREMIX_LOG1P(arg[k]));
+    } else {
+        segremix__mf_vmath(2, 12, arg); /* ln(1 + arg), arg >= 0 */
+        for (k = 0; k < 12; k++) o[k] = z0 * (tau[k] + kr * arg[k]);
+    }
     if (q->kind == SEGREMIX_PROFILE_LINEAR) {
         double g0 = q->alpha + 2.0 * (1.0 - q->alpha) * zs, g1 = 2.0 * (1.0 - q->alpha);
         if (map > 0) { g0 = 2.0 - q->alpha; g1 = -g1; } /* zeta = 1 - o */

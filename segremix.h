@@ -5597,7 +5597,11 @@ SEGREMIX__PRECISE_END
                          remap in one pass and, with the w test, dispatched to AVX2 (a
                          shear costs a call 1.22-1.26x the call without, was 1.35-1.45x,
                          make bench-shear);
-                         segremix_layer_thickness runs segremix_step's own w test. The
+                         segremix_layer_thickness runs segremix_step's own w test;
+                         segremix_mean_flux's square roots, e^x, expm1 and log1p four an
+                         instruction with AVX/AVX2 (same bits), kappa = 0 BAGNOLD's whole
+                         panels summed in pairs with tabulated weights, kappa > 0 nodes off
+                         libm: BAGNOLD 0.72-0.93x the time (make bench-meanflux-ab). The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

@@ -27,6 +27,18 @@ $(BUILD)/bench/meanflux_bench: tests/bench/meanflux_bench.c $(HDR)
 bench-meanflux: $(BUILD)/bench/meanflux_bench
 	./$(BUILD)/bench/meanflux_bench
 
+# this segremix.h against the one of git revision BEFORE, side by side in one process
+.PHONY: bench-meanflux-ab
+bench-meanflux-ab:
+	@test -n "$(BEFORE)" || { echo "usage: make bench-meanflux-ab BEFORE=<git revision>"; exit 2; }
+	@mkdir -p $(BUILD)/bench/mfab
+	git show $(BEFORE):segremix.h > $(BUILD)/bench/mfab/old.h
+	cp $(HDR) $(BUILD)/bench/mfab/new.h
+	gcc -std=c99 -O2 -I$(BUILD)/bench/mfab -DHDR='"old.h"' -DNAME=mf_old -c tests/bench/meanflux_ab_unit.c -o $(BUILD)/bench/mfab/old.o
+	gcc -std=c99 -O2 -I$(BUILD)/bench/mfab -DHDR='"new.h"' -DNAME=mf_new -c tests/bench/meanflux_ab_unit.c -o $(BUILD)/bench/mfab/new.o
+	gcc -std=c99 -O2 $(WARN) tests/bench/meanflux_ab.c $(BUILD)/bench/mfab/old.o $(BUILD)/bench/mfab/new.o -o $(BUILD)/bench/mfab/ab $(LDLIBS)
+	./$(BUILD)/bench/mfab/ab
+
 $(BUILD)/check/meanflux_full: tests/test_meanflux.c $(HDR) tests/test.h
 	@mkdir -p $(@D)
 	gcc -std=c99 -O2 $(WARN) -I. $< -o $@ $(LDLIBS)

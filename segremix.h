@@ -4506,34 +4506,63 @@ static const double segremix__mf_pb[60] = {
     5.4775177858558084e-09, 6.1845364565450384e-09, 2.766332534135206e-09, 6.78837925652476e-10, 1.0821543603825572e-10, 1.3008908063790673e-11,
     1.3653803100811532e-12, 1.4415834528132323e-13, 1.7399030842809337e-14, 2.6505969382649555e-15, 5.291157895636677e-16, 1.1625970046720356e-16,
 };
+/* [0,3] as one panel, in place of [0,1] and [1,3] where both sides have it whole and end
+   1.5 past it: sigma's poles at Im x = +-pi lie on the Bernstein ellipse of rho = 4.8 of
+   [0,3] (12 nodes: rho^-24 = 5e-17) */
+static const double segremix__mf_qx[12] = {
+    0.027659048629921124, 0.14382411544428772, 0.34514598870854296, 0.61902306857007383,
+    0.9482527515027297, 1.3121498872327966, 1.6878501127672034, 2.0517472484972701,
+    2.3809769314299261, 2.6548540112914569, 2.8561758845557121, 2.9723409513700787};
+static const double segremix__mf_qa[12] = {
+    0.034892224135687315, 0.074446745938200776, 0.099543107573634951, 0.10666401802143247,
+    0.09779940320023997, 0.07927633989354449, 0.058322376197566986, 0.039883776821096249,
+    0.025792567145329948, 0.015773429674748225, 0.0087203065668040921, 0.0034455338179176895};
+static const double segremix__mf_qb[12] = {
+    0.017687368118548475, 0.039895577605423338, 0.058276517000620011, 0.069331220062684371,
+    0.070490255455805312, 0.062459662961792006, 0.049220657293039517, 0.035341973823598112,
+    0.023609617083972741, 0.014737265750215254, 0.0082462449378614931, 0.0032777667288728476};
+
+/* one tabulated panel of both sides into the sums of segremix__mf_pair */
+static void segremix__mf_pair1(double z0, double cu, const double *px, const double *pa,
+                               const double *pb, double *sd, double *sb, double *sw)
+{
+    double y[24], p[24], d = 0.0, b = 0.0, w = 0.0;
+    int k;
+    for (k = 0; k < 12; k++) {
+        y[k] = segremix__max(0.0, cu - z0 * px[k]); /* above */
+        y[12 + k] = cu + z0 * px[k];                 /* below */
+    }
+    segremix__mf_y32(24, y, p);
+    for (k = 0; k < 12; k++) {
+        d += pa[k] * (p[12 + k] - p[k]);
+        b += pb[k] * (p[k] + p[12 + k]);
+        w += pb[k];
+    }
+    *sd += d;
+    *sb += b;
+    *sw += w;
+}
+
 static int segremix__mf_pair(double z0, double c, double cu, double *s)
 {
-    int j, k, np = 0;
-    double sb = 0.0, sw = 0.0, sd = 0.0;
+    int j, j0 = 0, np = 0;
+    double sb = 0.0, sw = 0.0, sd = 0.0, m = segremix__min(c, cu);
     /* panel j is standard for a side of length len when it ends before len by at least
        half its length (segremix__mf_side's rule; the last panel, [18, 36], when it ends
        before len; the upper side's then is not mapped) */
     for (j = 0; j < 5; j++) {
         double b = z0 * segremix__mf_brk5[j + 1];
         double hl = j < 4 ? 0.5 * z0 * (segremix__mf_brk5[j + 1] - segremix__mf_brk5[j]) : 0.0;
-        if (!(b < c && c - b >= hl && b < cu && cu - b >= hl)) break;
+        if (!(b < m && m - b >= hl)) break;
         np++;
     }
-    for (j = 0; j < np; j++) {
-        const double *px = segremix__mf_px + 12 * j, *pa = segremix__mf_pa + 12 * j;
-        const double *pb = segremix__mf_pb + 12 * j;
-        double y[24], p[24];
-        for (k = 0; k < 12; k++) {
-            y[k] = segremix__max(0.0, cu - z0 * px[k]); /* above */
-            y[12 + k] = cu + z0 * px[k];                 /* below */
-        }
-        segremix__mf_y32(24, y, p);
-        for (k = 0; k < 12; k++) {
-            sd += pa[k] * (p[12 + k] - p[k]);
-            sb += pb[k] * (p[k] + p[12 + k]);
-            sw += pb[k];
-        }
+    if (np >= 2 && m - 3.0 * z0 >= 1.5 * z0) { /* [0,3] whole on both sides, 1.5 to spare */
+        segremix__mf_pair1(z0, cu, segremix__mf_qx, segremix__mf_qa, segremix__mf_qb, &sd, &sb, &sw);
+        j0 = 2;
     }
+    for (j = j0; j < np; j++)
+        segremix__mf_pair1(z0, cu, segremix__mf_px + 12 * j, segremix__mf_pa + 12 * j,
+                           segremix__mf_pb + 12 * j, &sd, &sb, &sw);
     s[0] += (5.0 / 3.0) * z0 * sd;               /* above minus below */
     s[1] += (5.0 / 3.0) * z0 * (2.0 * sw - sb); /* int g w~, both sides */
     s[2] += 2.0 * z0 * sw;                      /* int w~, both sides */

@@ -4618,8 +4618,9 @@ static const double segremix__mf_em5[12] = {
    surface (BAGNOLD, nodes mapped from it), -1: it starts there, 0: plain Gauss-Legendre.
    j: the standard panel it is (e^-tau from the table), or -1. Adds to s as
    segremix__mf_side does: int g (phi or 1 - phi) dzeta/z0, int g w~ dt, int w~ dt. */
-static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, double zs, double len,
-                                double ett, int map, double ra, double rb, int j, double *s)
+SEGREMIX__INLINE void segremix__mfk_panel_k(const segremix__mfk *q, int up, double emxs, double zs,
+                                            double len, double ett, int map, double ra, double rb,
+                                            int j, double *s)
 {
     int k;
     double l = rb - ra, z0 = q->z0, omk = q->omk, kr = q->kr, s0 = 0.0, s1 = 0.0, s2 = 0.0;
@@ -4762,6 +4763,27 @@ static void segremix__mfk_panel(const segremix__mfk *q, int up, double emxs, dou
     s[0] += s0;
     s[1] += s1;
     s[2] += s2;
+}
+
+/* the panel compiled also for AVX2, chosen at run time (no fused multiply-add is formed and
+   its sums keep their order: the same bits, four lanes an instruction in its node loops) */
+#define SEGREMIX__MFK_PANEL_ARGS const segremix__mfk *q, int up, double emxs, double zs, double len, \
+    double ett, int map, double ra, double rb, int j, double *s
+#ifdef SEGREMIX__DISPATCH
+__attribute__((target("avx2"))) static void segremix__mfk_panel_avx2(SEGREMIX__MFK_PANEL_ARGS)
+{
+    segremix__mfk_panel_k(q, up, emxs, zs, len, ett, map, ra, rb, j, s);
+}
+#endif
+static void segremix__mfk_panel(SEGREMIX__MFK_PANEL_ARGS)
+{
+#ifdef SEGREMIX__DISPATCH
+    if (__builtin_cpu_supports("avx2")) {
+        segremix__mfk_panel_avx2(q, up, emxs, zs, len, ett, map, ra, rb, j, s);
+        return;
+    }
+#endif
+    segremix__mfk_panel_k(q, up, emxs, zs, len, ett, map, ra, rb, j, s);
 }
 
 /* Standard panels anchored at u (relative to ts, as all here: brk from u, up when dn = 0,

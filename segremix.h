@@ -4642,6 +4642,17 @@ static const double segremix__mf_em5[12] = {
     0.27100197086883305, 0.3542761192443653, 0.43028366746953064, 0.4953629139301135,
     0.5478127780893371, 0.58726574236255458, 0.61405431358426422, 0.62871314353645909};
 
+/* e^-tau and 1 - e^-tau at the nodes of [0,3], BAGNOLD's first two panels as one (see
+   segremix__mfk_run) */
+static const double segremix__mf_ex03[12] = {
+    0.97271996047260256, 0.86604005773513637, 0.7081169688397112, 0.53847022921267551,
+    0.38741734680698448, 0.26924059679988382, 0.18491664689359144, 0.1285101681124991,
+    0.092460206092842168, 0.070309102251062863, 0.057488181895496655, 0.0511833522401191};
+static const double segremix__mf_em03[12] = {
+    0.027280039527397437, 0.13395994226486369, 0.29188303116028885, 0.46152977078732443,
+    0.61258265319301552, 0.73075940320011623, 0.81508335310640856, 0.87148983188750095,
+    0.90753979390715778, 0.9296908977489371, 0.94251181810450335, 0.94881664775988095};
+
 /* One panel [ra, rb] of a side, in tau = t - t_s (0 <= ra < rb <= len): up = 1 above the
    centre (zeta grows with t), 0 below; the side starts at zeta_s = zs (emxs = e^-t_s) and
    is len long; ett = e^-(t_s + len) (above: the surface). map = 1: the panel ends at the
@@ -4673,6 +4684,10 @@ SEGREMIX__INLINE void segremix__mfk_panel_k(const segremix__mfk *q, int up, doub
             arg[k] = omk * ett * e1 / (1.0 + omk * ett);
         }
     } else {
+        /* the table of the standard panel j (j = 5: [0,3], BAGNOLD's panels 0 and 1 as one) */
+        const double *ext = j == 5 ? segremix__mf_ex03 : q->ex + 12 * (j >= 0 ? j : 0);
+        const double *emt = j == 5 ? segremix__mf_em03 : (j == 0 ? q->em : NULL);
+        double a0 = j == 5 ? 0.0 : (j >= 0 ? q->brk[j] : 0.0);
         if (map < 0)
             for (k = 0; k < 12; k++) {
                 tau[k] = l * segremix__mf_sy[k]; /* below, from the surface (ra = 0) */
@@ -4683,17 +4698,17 @@ SEGREMIX__INLINE void segremix__mfk_panel_k(const segremix__mfk *q, int up, doub
                 tau[k] = ra + l * segremix__mf_x[k];
                 wt[k] = l * segremix__mf_w[k];
             }
-        if (j >= 0 && ra == q->brk[j])
+        if (j >= 0 && ra == a0)
             for (k = 0; k < 12; k++) { /* the standard panel j from ts: its table */
-                r[k] = q->ex[12 * j + k];
-                em[k] = j == 0 ? q->em[k] : 1.0 - r[k];
+                r[k] = ext[k];
+                em[k] = emt ? emt[k] : 1.0 - r[k];
             }
         else if (j >= 0) {
             /* a standard panel j elsewhere (anchored at t*): e^-tau = e^{brk_j - ra} times the
                table, one exp for the panel */
-            double c = SEGREMIX_EXP(q->brk[j] - ra);
+            double c = SEGREMIX_EXP(a0 - ra);
             for (k = 0; k < 12; k++) {
-                r[k] = c * q->ex[12 * j + k];
+                r[k] = c * ext[k];
                 em[k] = tau[k] < 0.6931471805599453 ? -SEGREMIX_EXPM1(-tau[k]) : 1.0 - r[k];
             }
         } else if (map == 0 && ra == 0.0 && l <= 0.6931471805599453) {
@@ -4823,9 +4838,19 @@ static void segremix__mfk_panel(SEGREMIX__MFK_PANEL_ARGS)
 static void segremix__mfk_run(const segremix__mfk *q, int up, double emxs, double zs, double len,
                               double ett, int sur, double u, double w, int dn, double *s)
 {
-    int jj, n = q->np;
+    int jj = 0, n = q->np;
     double span = dn ? u - w : w - u;
-    for (jj = 0; jj < n; jj++) {
+    if (n == 5 && span >= 4.5) {
+        /* BAGNOLD: [0,1] and [1,3] as one panel [0,3] where it ends 1.5 before w and does
+           not touch the surface: the integrands' poles at Im t = +-pi, at Re t = the anchor
+           or farther, lie outside its Bernstein ellipse of rho = 4.8 (12 nodes: 5e-17) */
+        double ra = dn ? u - 3.0 : u, rb = dn ? u : u + 3.0;
+        if (!(q->kind == SEGREMIX_PROFILE_BAGNOLD && ((sur > 0 && rb >= len) || (sur < 0 && ra <= 0.0)))) {
+            segremix__mfk_panel(q, up, emxs, zs, len, ett, 0, ra, rb, 5, s);
+            jj = 2;
+        }
+    }
+    for (; jj < n; jj++) {
         double a = q->brk[jj], b = q->brk[jj + 1], ra, rb;
         int tab = 1, map = 0, last = 0; /* tab: a standard panel (its nodes' e^-tau tabulated) */
         if (a >= span) break;

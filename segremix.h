@@ -4880,10 +4880,16 @@ static void segremix__mfk_side(segremix__mfk *q, int up, double ts, double len, 
         return;
     }
     {
-        /* below with t* well past the start: [ts, t*] from both ends, then from t* */
+        /* below with t* well past the start: [ts, t*] from both ends, then from t*; at most
+           3 long, one panel (the poles at Im t = +-pi at its two ends lie outside its
+           ellipse of rho = 4.8, as for [0,3]) unless BAGNOLD's side starts at the surface */
         double e1 = segremix__min(len, rs), m = 0.5 * e1;
-        segremix__mfk_run(q, up, emxs, zs, len, ett, sur, 0.0, m, 0, s);
-        segremix__mfk_run(q, up, emxs, zs, len, ett, sur, e1, m, 1, s);
+        if (e1 <= 3.0 && !(q->kind == SEGREMIX_PROFILE_BAGNOLD && sur < 0))
+            segremix__mfk_panel(q, up, emxs, zs, len, ett, 0, 0.0, e1, -1, s);
+        else {
+            segremix__mfk_run(q, up, emxs, zs, len, ett, sur, 0.0, m, 0, s);
+            segremix__mfk_run(q, up, emxs, zs, len, ett, sur, e1, m, 1, s);
+        }
         if (len > rs) segremix__mfk_run(q, up, emxs, zs, len, ett, sur, rs, segremix__min(len, rs + 36.0), 0, s);
     }
 }

@@ -5713,8 +5713,9 @@ SEGREMIX__PRECISE_END
                          segremix_mean_flux's square roots, e^x, expm1 and log1p four an
                          instruction with AVX/AVX2 and the kappa > 0 panel dispatched (same
                          bits), kappa = 0 BAGNOLD's whole panels summed in pairs with
-                         tabulated weights, kappa > 0 nodes off libm: BAGNOLD 0.65-0.92x
-                         the time where it ran split panels (make bench-meanflux-ab). The
+                         tabulated weights, [0,1] and [1,3] as one panel, kappa > 0 nodes
+                         off libm: BAGNOLD 0.51-0.83x the time where it ran split panels
+                         (make bench-meanflux-ab). The
                          workspace sizes changed (ask segremix_work_size).
      0.1.0 (2026-12-14)  first release: the column step, steady state, result codes;
                          segremix_step_columns (blocks of SEGREMIX_LANES columns, bit for

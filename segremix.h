@@ -4227,8 +4227,7 @@ static void segremix__mf_bag12(const double *y, double *gv)
 /* e^x (x <= 0; 0 below -708), e^x - 1 (0 <= x <= 700) and ln(1 + x) (x >= 0, finite) in place
    on n (even) doubles, for the nodes of segremix_mean_flux's panels: without the calls, two
    an instruction where GCC or Clang target SSE2 (four with AVX2, chosen at run time), and
-   the same
-   arithmetic in the plain loop elsewhere; where doubles are evaluated in a wider format
+   the same arithmetic in the plain loop elsewhere; where doubles are evaluated in a wider format
    (FLT_EVAL_METHOD != 0, x87) libm's calls instead (SEGREMIX_EXP, _EXPM1, _LOG1P).
    Cody-Waite reduction by k ln 2, k = nearest integer of x/ln 2 (by adding 1.5 2^52, which
    needs double evaluation), e^r - 1 to r^13/13! (|r| <= ln2/2: the
@@ -4437,6 +4436,21 @@ static const double segremix__mf_pb[60] = {
     5.4775177858558084e-09, 6.1845364565450384e-09, 2.766332534135206e-09, 6.78837925652476e-10,
     1.0821543603825572e-10, 1.3008908063790673e-11, 1.3653803100811532e-12, 1.4415834528132323e-13,
     1.7399030842809337e-14, 2.6505969382649555e-15, 5.291157895636677e-16, 1.1625970046720356e-16};
+/* The same for [0,3] as one panel (segremix__mf_pair), in place of [0,1] and [1,3] where
+   both sides have it whole and end 1.5 past it: sigma's poles at Im x = +-pi lie on the
+   Bernstein ellipse of rho = 4.8 of [0,3] (12 nodes: rho^-24 = 5e-17) */
+static const double segremix__mf_qx[12] = {
+    0.027659048629921124, 0.14382411544428772, 0.34514598870854296, 0.61902306857007383,
+    0.9482527515027297, 1.3121498872327966, 1.6878501127672034, 2.0517472484972701,
+    2.3809769314299261, 2.6548540112914569, 2.8561758845557121, 2.9723409513700787};
+static const double segremix__mf_qa[12] = {
+    0.034892224135687315, 0.074446745938200776, 0.099543107573634951, 0.10666401802143247,
+    0.09779940320023997, 0.07927633989354449, 0.058322376197566986, 0.039883776821096249,
+    0.025792567145329948, 0.015773429674748225, 0.0087203065668040921, 0.0034455338179176895};
+static const double segremix__mf_qb[12] = {
+    0.017687368118548475, 0.039895577605423338, 0.058276517000620011, 0.069331220062684371,
+    0.070490255455805312, 0.062459662961792006, 0.049220657293039517, 0.035341973823598112,
+    0.023609617083972741, 0.014737265750215254, 0.0082462449378614931, 0.0032777667288728476};
 /* One side of the split: zeta = zs + dir o, o in [0, len], x = xs + o/z0 (xs >= -1/2),
    emxs = e^{-xs}. Adds int g sigma(x) do to s[0], int g w~ do to s[1], int w~ do to s[2],
    w~ = e^{xs} sigma(x)(1 - sigma(x)) = r / (1 + e^-x)^2 with r = e^{-(x - xs)}.
@@ -4535,24 +4549,8 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
    (s[0]: above minus below; s[1], s[2]: both); returns the number of panels done (the
    sides go on from there). With
    g = (5/3)(1 - y^{3/2}), y = 1 - zeta = cu -+ z0 x above and below:
-   int g sigma above minus below is (5/3) sum pa (y_b^{3/2} - y_a^{3/2}). */
-/* [0,3] as one panel, in place of [0,1] and [1,3] where both sides have it whole and end
-   1.5 past it: sigma's poles at Im x = +-pi lie on the Bernstein ellipse of rho = 4.8 of
-   [0,3] (12 nodes: rho^-24 = 5e-17) */
-static const double segremix__mf_qx[12] = {
-    0.027659048629921124, 0.14382411544428772, 0.34514598870854296, 0.61902306857007383,
-    0.9482527515027297, 1.3121498872327966, 1.6878501127672034, 2.0517472484972701,
-    2.3809769314299261, 2.6548540112914569, 2.8561758845557121, 2.9723409513700787};
-static const double segremix__mf_qa[12] = {
-    0.034892224135687315, 0.074446745938200776, 0.099543107573634951, 0.10666401802143247,
-    0.09779940320023997, 0.07927633989354449, 0.058322376197566986, 0.039883776821096249,
-    0.025792567145329948, 0.015773429674748225, 0.0087203065668040921, 0.0034455338179176895};
-static const double segremix__mf_qb[12] = {
-    0.017687368118548475, 0.039895577605423338, 0.058276517000620011, 0.069331220062684371,
-    0.070490255455805312, 0.062459662961792006, 0.049220657293039517, 0.035341973823598112,
-    0.023609617083972741, 0.014737265750215254, 0.0082462449378614931, 0.0032777667288728476};
-
-/* one tabulated panel of both sides into the sums of segremix__mf_pair */
+   int g sigma above minus below is (5/3) sum pa (y_b^{3/2} - y_a^{3/2}).
+   segremix__mf_pair1 adds one tabulated panel of both sides to the sums. */
 static void segremix__mf_pair1(double z0, double cu, const double *px, const double *pa,
                                const double *pb, double *sd, double *sb, double *sw)
 {
@@ -4657,7 +4655,8 @@ static const double segremix__mf_em03[12] = {
    centre (zeta grows with t), 0 below; the side starts at zeta_s = zs (emxs = e^-t_s) and
    is len long; ett = e^-(t_s + len) (above: the surface). map = 1: the panel ends at the
    surface (BAGNOLD, nodes mapped from it), -1: it starts there, 0: plain Gauss-Legendre.
-   j: the standard panel it is (e^-tau from the table), or -1. Adds to s as
+   j: the standard panel it is (e^-tau from the table; 5: [0,3], BAGNOLD's first two as
+   one), or -1. Adds to s as
    segremix__mf_side does: int g (phi or 1 - phi) dzeta/z0, int g w~ dt, int w~ dt. */
 SEGREMIX__INLINE void segremix__mfk_panel_k(const segremix__mfk *q, int up, double emxs, double zs,
                                             double len, double ett, int map, double ra, double rb,
@@ -4765,9 +4764,9 @@ SEGREMIX__INLINE void segremix__mfk_panel_k(const segremix__mfk *q, int up, doub
             }
         }
     }
-    /* zeta offsets z0 [tau + kr ln(1 + arg)]: log1p where z0 kr is large (the column a
-       sliver, offsets tiny), else log(1 + arg), whose absolute error of an ulp moves a node
-       by z0 kr 1e-16 at most */
+    /* zeta offsets z0 [tau + kr ln(1 + arg)]: the series below where z0 kr <= 1 and arg is
+       small, else segremix__mf_vmath's log1p (within 2 ulp, also where z0 kr is large: the
+       column a sliver, offsets tiny) */
     if (q->fastlog && map == 0 && (up ? omk * emxs * r[0] : emxs * r[0] / omk) <= 4e-3) {
         /* far from the centre, no log at all: G(x) - G(x_s) from the side's constant and
            ln(1 + u) = u - u^2/2 + .. - u^6/6 + u^7/7 (u <= 4e-3 at the panel's first node, the
@@ -4845,7 +4844,7 @@ static void segremix__mfk_run(const segremix__mfk *q, int up, double emxs, doubl
            not touch the surface: the integrands' poles at Im t = +-pi, at Re t = the anchor
            or farther, lie outside its Bernstein ellipse of rho = 4.8 (12 nodes: 5e-17) */
         double ra = dn ? u - 3.0 : u, rb = dn ? u : u + 3.0;
-        if (!(q->kind == SEGREMIX_PROFILE_BAGNOLD && ((sur > 0 && rb >= len) || (sur < 0 && ra <= 0.0)))) {
+        if (!((sur > 0 && rb >= len) || (sur < 0 && ra <= 0.0))) { /* (n = 5: BAGNOLD) */
             segremix__mfk_panel(q, up, emxs, zs, len, ett, 0, ra, rb, 5, s);
             jj = 2;
         }

@@ -745,13 +745,14 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
    0.89, 0.99, 0.9999) at most 5.4e-15 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
    3.1e-12 in dF (make check-meanflux).
-   Cost (`make bench-meanflux`, gcc -O2; means over phibar and bands of z0, and the dearest
-   single call of a grid; docs/integration.md section 10): PLUG 8 ns; LINEAR 16-180 ns, at
-   most 250 ns a call (z0 ~ 1); BAGNOLD 32-367 ns, 600 ns at most (z0 ~ 0.02: both sides'
-   panels). kappa > 0: LINEAR 42-218 ns, at most 270-330 ns; BAGNOLD 91-290 ns where z0 < 1e-3
-   and kappa <= 0.9 (the series), 280-290 ns from z0 = 1 up (one panel), 570-1560 ns between
-   and up to 3.2 us a call (the split panels: a log a node near the centre, twice the panels
-   below it when kappa > 0.63), over the 300 ns aimed for.
+   Cost (`make bench-meanflux`, gcc -O2, the least of five runs on a Zen 3 core; means over
+   phibar and bands of z0, and the dearest single call of a grid; docs/integration.md
+   section 10): PLUG 9 ns; LINEAR 16-180 ns, at most 220 ns a call (z0 ~ 1); BAGNOLD 34-300
+   ns, 430 ns at most (z0 ~ 0.03: both sides' panels). kappa > 0: LINEAR 43-196 ns, at most
+   230-263 ns; BAGNOLD 88-213 ns where z0 < 1e-3 and kappa <= 0.9 (the series), 236-248 ns
+   from z0 = 1 up (one panel), 400-1100 ns between and up to 1.6 us a call (the split
+   panels: a log1p a node for its position, twice the panels below the centre when
+   kappa > 0.63), over the 300 ns aimed for.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);

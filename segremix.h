@@ -4840,6 +4840,15 @@ static void segremix__mfk_run(const segremix__mfk *q, int up, double emxs, doubl
 {
     int jj = 0, n = q->np;
     double span = dn ? u - w : w - u;
+    if (n == 5 && span <= 3.0) {
+        /* BAGNOLD: a run at most 3 long is one panel, as [0,3] below, where it does not
+           touch the surface */
+        double ra = dn ? w : u, rb = dn ? u : w;
+        if (!((sur > 0 && rb >= len) || (sur < 0 && ra <= 0.0))) {
+            segremix__mfk_panel(q, up, emxs, zs, len, ett, 0, ra, rb, -1, s);
+            return;
+        }
+    }
     if (n == 5 && span >= 4.5) {
         /* BAGNOLD: [0,1] and [1,3] as one panel [0,3] where it ends 1.5 before w and does
            not touch the surface: the integrands' poles at Im t = +-pi, at Re t = the anchor

@@ -747,11 +747,11 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    3.1e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2, the least of five runs on a Zen 3 core; means over
    phibar and bands of z0, and the dearest single call of a grid; docs/integration.md
-   section 10): PLUG 9 ns; LINEAR 16-180 ns, at most 220 ns a call (z0 ~ 1); BAGNOLD 34-300
-   ns, 430 ns at most (z0 ~ 0.03: both sides' panels). kappa > 0: LINEAR 43-196 ns, at most
-   230-263 ns; BAGNOLD 88-213 ns where z0 < 1e-3 and kappa <= 0.9 (the series), 236-248 ns
-   from z0 = 1 up (one panel), 400-1100 ns between and up to 1.6 us a call (the split
-   panels: a log1p a node for its position, twice the panels below the centre when
+   section 10): PLUG 8 ns; LINEAR 16-180 ns, at most 190 ns a call (z0 ~ 1); BAGNOLD 33-295
+   ns, 400 ns at most (z0 ~ 0.03: both sides' panels). kappa > 0: LINEAR 43-195 ns, at most
+   230-240 ns; BAGNOLD 85-212 ns where z0 < 1e-3 and kappa <= 0.9 (the series), 238-247 ns
+   from z0 = 1 up (one panel), 400-960 ns between and up to 1.35 us a call (the split
+   panels: a log1p a node for its position, more panels below the centre when
    kappa > 0.63), over the 300 ns aimed for.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,

@@ -564,6 +564,73 @@ static void test_single_panel(int full)
     if (full) printf("single panel edges: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 
+/* BAGNOLD's merged panels (stop 16), on both sides of each switch, against the references to
+   1e-12 in F and 3e-11 in dF (these columns' errors before the merge, measured against the
+   same references: up to 3.0e-13 and 8.0e-12, at kappa = 0.3, z0 = 0.06, and unchanged by
+   it): kappa = 0, the centre c (or 1 - c) at
+   0.999 and 1.001 of 4.5 z0, where the pairs start to take [0,3] as one panel; kappa > 0,
+   t* = -ln(1 - kappa) at 0.999 and 1.001 of 3 and of 6, where [ts, t*] below the centre
+   and then its halves become one panel, and a scan of phibar at three z0, whose side
+   lengths cross the runs' 3 and 4.5. */
+static double centre_c(double z0, double phibar)
+{
+    double a = phibar / z0, b = (1.0 - phibar) / z0;
+    return phibar + z0 * (log(-expm1(-a)) - log(-expm1(-b)));
+}
+
+static void merged_check(int kind, double z0, double kap, double phibar, double *ef, double *ed, int *used)
+{
+    double F = -1.0, dF = -1.0;
+    ld Fr, dFr, me;
+    if (kap > 0.0) {
+        CHECK(callk(kind, 0.3, z0, kap, phibar, &F, &dF) == SEGREMIX_OK, "merged panel rc");
+        kreference(kind, 0.3, z0, kap, phibar, &Fr, &dFr, &me);
+    } else {
+        CHECK(call(kind, 0.3, z0, phibar, &F, &dF) == SEGREMIX_OK, "merged panel rc");
+        reference(kind, 0.3, z0, phibar, &Fr, &dFr);
+    }
+    (*used)++;
+    if (fabs((double)((ld)F - Fr)) > *ef) *ef = fabs((double)((ld)F - Fr));
+    if (fabs((double)((ld)dF - dFr)) > *ed) *ed = fabs((double)((ld)dF - dFr));
+    CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 3e-11,
+          "kappa %g merged panels z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+          kap, z0, phibar, F, Fr, dF, dFr);
+}
+
+static void test_merged_panels(int full)
+{
+    const double z0s[] = {0.005, 0.02, 0.06}, fac[] = {0.999, 1.001}, tst[] = {3.0, 6.0};
+    const double kscan[] = {0.3, 0.9, 0.99};
+    double ef = 0.0, ed = 0.0;
+    int i, f, side, j, q, used = 0, np = full ? 400 : 60;
+    for (i = 0; i < 3; i++)
+        for (f = 0; f < 2; f++)
+            for (side = 0; side < 2; side++) {
+                /* the phibar whose c (side 0) or 1 - c (side 1) is 4.5 z0 fac: bisection */
+                double lo = 0.0, hi = 1.0, want = 4.5 * z0s[i] * fac[f], m = 0.5;
+                for (j = 0; j < 80; j++) {
+                    double v;
+                    m = 0.5 * (lo + hi);
+                    v = side ? 1.0 - centre_c(z0s[i], m) : centre_c(z0s[i], m);
+                    if ((v < want) != (side != 0)) lo = m;
+                    else hi = m;
+                }
+                merged_check(SEGREMIX_PROFILE_BAGNOLD, z0s[i], 0.0, m, &ef, &ed, &used);
+            }
+    for (q = 0; q < 2; q++)
+        for (f = 0; f < 2; f++)
+            for (i = 0; i < 3; i++)
+                for (j = 1; j < 20; j++) {
+                    double kap = -expm1(-tst[q] * fac[f]);
+                    merged_check(SEGREMIX_PROFILE_BAGNOLD, z0s[i], kap, j / 20.0, &ef, &ed, &used);
+                }
+    for (q = 0; q < 3; q++)
+        for (i = 0; i < 3; i++)
+            for (j = 1; j < np; j++)
+                merged_check(SEGREMIX_PROFILE_BAGNOLD, z0s[i], kscan[q], (double)j / np, &ef, &ed, &used);
+    if (full) printf("merged panels: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
+}
+
 /* Near the base, where u/ubar -> 0: dF >= 0 and G(phibar) <= F <= phibar for phibar down to
    1e-300 and z0 far below it (Sommerfeld's forms, kappa = 0 and > 0). BAGNOLD's g was
    (5/3)(1 - y sqrt(y)), y = 1 - phibar, which loses all of g below phibar ~ 1e-16: dF came
@@ -920,6 +987,7 @@ int main(int argc, char **argv)
     test_kappa_reference(full);
     test_kappa_somm(full);
     test_single_panel(full);
+    test_merged_panels(full);
     test_tiny_phibar();
     test_kappa_more();
     test_random_points(full);

@@ -149,7 +149,7 @@ help:
 	@echo '  make bench-shear     segremix_step with a shear w against w = NULL (T5), and the sigma helpers'
 	@echo '  make bench-optlevel  segremix_step at -O2, at -O3n (built at -O2) and at -O3n with SEGREMIX_KEEP_OPT_LEVEL'
 	@echo '  make bench-meanflux  ns per call of segremix_mean_flux; make check-meanflux its accuracy'
-	@echo '  make bench-meanflux-ab BEFORE=rev  the same calls of this header and of rev's, side by side'
+	@echo '  make bench-meanflux-ab BEFORE=rev  the same calls of this header and of rev, side by side'
 	@echo '  make bench-kappa     the cost of kappa > 0 and of segremix_step_var'
 	@echo '  make cap-map         L1 and cost against the host Courant number (docs/fig/cap_map.svg)'
 	@echo '  make clean           remove build/'

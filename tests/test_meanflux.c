@@ -631,6 +631,71 @@ static void test_merged_panels(int full)
     if (full) printf("merged panels: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 
+/* BAGNOLD, kappa = 0, in one variable (stop 17): the Fermi-Dirac form, taken where the base is
+   X = c/z0 >= 3 below the centre and z0 <= 1/12, and the side above the centre in closed form
+   elsewhere, against the references to 2e-13 in F and 1e-11 in dF (the columns' largest errors
+   before, with the panels: 3.8e-13 and 5.5e-12). On both sides (0.999 and 1.001) of: X = 3 at
+   five z0; z0 = 1/12; every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the Fermi-Dirac
+   form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.3); the points where the
+   number of tail terms changes, X = 39/(K + 1); and phibar up to 1 - 1e-15, where mu << 0. */
+static double phibar_at(double z0, int upper, double want)
+{
+    /* the phibar whose X = c/z0 (upper = 0) or mu = (1 - c)/z0 (upper = 1) is want */
+    double lo = 1e-300, hi = 1.0 - 1e-16, m = 0.5;
+    int j;
+    for (j = 0; j < 200; j++) {
+        double v;
+        m = 0.5 * (lo + hi);
+        v = upper ? (1.0 - centre_c(z0, m)) / z0 : centre_c(z0, m) / z0;
+        if ((v < want) != (upper != 0)) lo = m;
+        else hi = m;
+    }
+    return m;
+}
+
+static void fd_check(double z0, double phibar, double *ef, double *ed, int *used)
+{
+    double F = -1.0, dF = -1.0;
+    ld Fr, dFr;
+    if (!(phibar > 0.0 && phibar < 1.0)) return;
+    CHECK(call(SEGREMIX_PROFILE_BAGNOLD, 0.0, z0, phibar, &F, &dF) == SEGREMIX_OK, "fd rc");
+    reference(SEGREMIX_PROFILE_BAGNOLD, 0.0, z0, phibar, &Fr, &dFr);
+    (*used)++;
+    if (fabs((double)((ld)F - Fr)) > *ef) *ef = fabs((double)((ld)F - Fr));
+    if (fabs((double)((ld)dF - dFr)) > *ed) *ed = fabs((double)((ld)dF - dFr));
+    CHECK(fabs((double)((ld)F - Fr)) <= 2e-13 && fabs((double)((ld)dF - dFr)) <= 1e-11,
+          "bagnold one variable z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+          z0, phibar, F, Fr, dF, dFr);
+}
+
+static void test_bagnold_fd(int full)
+{
+    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 12.0};
+    const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.3};
+    double ef = 0.0, ed = 0.0;
+    int i, f, j, used = 0, np = full ? 400 : 40;
+    for (i = 0; i < 5; i++)
+        for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 3.0 * fac[f]), &ef, &ed, &used);
+    for (f = 0; f < 2; f++)
+        for (j = 1; j < np; j++) fd_check(fac[f] / 12.0, (double)j / np, &ef, &ed, &used);
+    for (i = 0; i < 2; i++)
+        for (j = 0; j < 6; j++)
+            for (f = 0; f < 2; f++) {
+                fd_check(fdz[i], phibar_at(fdz[i], 1, mub[j] * fac[f]), &ef, &ed, &used);
+                fd_check(fdz[i], phibar_at(fdz[i], 1, -mub[j] * fac[f]), &ef, &ed, &used);
+            }
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 6; j++)
+            for (f = 0; f < 2; f++) fd_check(upz[i], phibar_at(upz[i], 1, mub[j] * fac[f]), &ef, &ed, &used);
+    for (j = 1; j <= 12; j++)
+        for (f = 0; f < 2; f++)
+            for (i = 0; i < 2; i++) fd_check(fdz[i], phibar_at(fdz[i], 0, 39.0 / (j + 1) * fac[f]), &ef, &ed, &used);
+    for (i = 0; i < 5; i++)
+        for (j = 1; j <= 15; j++) fd_check(xz[i], 1.0 - pow(10.0, -j), &ef, &ed, &used);
+    CHECK(used == 217 + 2 * (np - 1), "bagnold one variable: %d points", used);
+    if (full) printf("bagnold one variable: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
+}
+
 /* Near the base, where u/ubar -> 0: dF >= 0 and G(phibar) <= F <= phibar for phibar down to
    1e-300 and z0 far below it (Sommerfeld's forms, kappa = 0 and > 0). BAGNOLD's g was
    (5/3)(1 - y sqrt(y)), y = 1 - phibar, which loses all of g below phibar ~ 1e-16: dF came
@@ -988,6 +1053,7 @@ int main(int argc, char **argv)
     test_kappa_somm(full);
     test_single_panel(full);
     test_merged_panels(full);
+    test_bagnold_fd(full);
     test_tiny_phibar();
     test_kappa_more();
     test_random_points(full);

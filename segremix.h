@@ -4780,7 +4780,7 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
     double E = SEGREMIX_EXP(-SEGREMIX_FABS(mu)), q = SEGREMIX_EXP(-X), p[2], t, zz = z0 * SEGREMIX_SQRT(z0);
     double s = 1.0, base = q, t0 = 0.0, t1 = 0.0, f, r, lb = mu <= 0.0 ? 1.0 / z0 : X;
     /* the first term left out, base e^{-K X} against 1 (base = e^-X, or e^-L for mu <= 0) */
-    int k, K = lb >= 39.0 ? 0 : (int)SEGREMIX_CEIL((39.0 - lb) / X); /* <= 12: X >= 3 */
+    int k, K = lb >= 39.0 ? 0 : (int)SEGREMIX_CEIL((39.0 - lb) / X);
     if (mu <= 0.0) {
         segremix__mf_poly2(segremix__mf_tf, 2.0 * E - 1.0, p);
         s = E;
@@ -4794,26 +4794,15 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
         p[0] *= m12;
         p[1] *= m12 * mu;
     }
-    /* the tail below the base: the K values S(k L) side by side (S's t = 24/(k L) - 1), then
-       the sums with (-1)^{k+1} q^{k-1} */
-    if (K > 0) {
-        static const double ik[12] = {1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6,
-                                      1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12};
-        double u[12], sk[12], qk = 1.0;
+    /* the tail below the base, S's t = 24/(k L) - 1 */
+    r = 24.0 * z0;
+    for (k = K; k >= 1; k--) {
+        double u = r / (double)k - 1.0, sk = segremix__mf_ts[14];
         int j;
-        r = 24.0 * z0;
-        for (k = 0; k < K; k++) {
-            u[k] = r * ik[k] - 1.0;
-            sk[k] = segremix__mf_ts[14];
-        }
-        for (j = 13; j >= 0; j--)
-            for (k = 0; k < K; k++) sk[k] = sk[k] * u[k] + segremix__mf_ts[j];
-        for (k = 0; k < K; k++) {
-            double v = k % 2 ? -qk * sk[k] : qk * sk[k];
-            t0 += v * ik[k];
-            t1 += v;
-            qk *= q;
-        }
+        for (j = 13; j >= 0; j--) sk = sk * u + segremix__mf_ts[j];
+        if (k % 2 == 0) sk = -sk;
+        t0 = sk / (double)k + q * t0;
+        t1 = sk + q * t1;
     }
     /* z0^{5/2} L^{3/2} = z0 */
     *F = (5.0 / 3.0) * ((phibar - 0.4) + s * (z0 * zz * p[1] - z0 * base * t0));

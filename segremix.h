@@ -4709,13 +4709,31 @@ static const double segremix__mf_tf[308] = {
     -3.9755723887313606e-15, -7.143380853373202e-16, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0};
-/* S(z) = int_0^inf (1 + u/z)^{3/2} e^-u du for z >= 12, in t = 24/z - 1 (15 coefficients; within
-   2e-16 relative) */
+/* S(z) = int_0^inf (1 + u/z)^{3/2} e^-u du: for z >= 12 in t = 24/z - 1 (15 coefficients), on
+   [6,12] in t = (z - 9)/3 (24); within 2e-16 relative */
 static const double segremix__mf_ts[15] = {
     1.0637764972145336, 0.06502881267299593, 0.0012294176666999086, -2.1720610349659247e-05,
     1.0821404048871472e-06, -8.487336729552225e-08, 8.838895508470447e-09, -1.1264325032152171e-09,
     1.6750418934049553e-10, -2.8199651593331557e-11, 5.2558131477538135e-12, -1.0402568421317627e-12,
     2.2465343322005187e-13, -7.000922015567495e-14, 1.8082892879550138e-14};
+static const double segremix__mf_tsl[24] = {
+    1.1754797577702216, -0.06130060557444617, 0.021330889512794157, -0.007397991600330253,
+    0.0025584755280708116, -0.0008826206968446282, 0.0003038263801892922, -0.00010438678674048319,
+    3.580357209921063e-05, -1.226156053425311e-05, 4.1934392269506904e-06, -1.4323740341972757e-06,
+    4.88697452994405e-07, -1.6656528181080582e-07, 5.6753295459029485e-08, -1.9312624392248926e-08,
+    6.510466287212225e-09, -2.207387144906903e-09, 8.067590163127351e-10, -2.766580131358182e-10,
+    5.572087651737282e-11, -1.7696986945096756e-11, 2.050061574296354e-11, -7.145751543339342e-12};
+
+static double segremix__mf_S(double z)
+{
+    const double *m = z >= 12.0 ? segremix__mf_ts : segremix__mf_tsl;
+    double t = z >= 12.0 ? 24.0 / z - 1.0 : (z - 9.0) / 3.0; /* z >= 6 */
+    int j = z >= 12.0 ? 14 : 23;
+    double s = m[j];
+    for (j--; j >= 0; j--) s = s * t + m[j];
+    return s;
+}
+
 static const double segremix__mf_tb[6] = {0.0, 2.0, 5.0, 10.0, 18.0, 32.0};
 
 /* The two polynomials of piece m (44 coefficients) at t, in even and odd halves (four
@@ -4763,7 +4781,7 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
 }
 
 /* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 3 below the
-   centre and L = 1/z0 >= 12: the part of the Fermi-Dirac integrals below the base,
+   centre and L = 1/z0 >= 6: the part of the Fermi-Dirac integrals below the base,
    T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the same with w, taken off them:
      int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
      int_0^1 y^{3/2} w dzeta = z0^{5/2} ((3/2) F_{1/2}(mu) - T_1),
@@ -4794,12 +4812,10 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
         p[0] *= m12;
         p[1] *= m12 * mu;
     }
-    /* the tail below the base, S's t = 24/(k L) - 1 */
-    r = 24.0 * z0;
+    /* the tail below the base */
+    r = 1.0 / z0;
     for (k = K; k >= 1; k--) {
-        double u = r / (double)k - 1.0, sk = segremix__mf_ts[14];
-        int j;
-        for (j = 13; j >= 0; j--) sk = sk * u + segremix__mf_ts[j];
+        double sk = segremix__mf_S((double)k * r);
         if (k % 2 == 0) sk = -sk;
         t0 = sk / (double)k + q * t0;
         t1 = sk + q * t1;
@@ -5597,8 +5613,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 3.0 && z0 <= 1.0 / 12.0) {
-                /* the centre 3 or more above the base: the complete Fermi-Dirac integrals */
+            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 3.0 && z0 <= 1.0 / 6.0) {
+                /* the centre 3 or more above the base (z0 <= 1/6: below 1/6 the panels cost less, measured
+                   interleaved): the complete Fermi-Dirac integrals */
                 segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;

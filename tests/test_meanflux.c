@@ -632,10 +632,10 @@ static void test_merged_panels(int full)
 }
 
 /* BAGNOLD, kappa = 0, in one variable (stop 17): the Fermi-Dirac form, taken where the base is
-   X = c/z0 >= 3 below the centre and z0 <= 1/12, and the side above the centre in closed form
+   X = c/z0 >= 3 below the centre and z0 <= 1/6, and the side above the centre in closed form
    elsewhere, against the references to 2e-13 in F and 1e-11 in dF (the columns' largest errors
    before, with the panels: 3.8e-13 and 5.5e-12). On both sides (0.999 and 1.001) of: X = 3 at
-   five z0; z0 = 1/12; every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the Fermi-Dirac
+   five z0; z0 = 1/6 and 1/12 (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the Fermi-Dirac
    form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.3); the points where the
    number of tail terms changes, X = 39/(K + 1); and phibar up to 1 - 1e-15, where mu << 0. */
 static double phibar_at(double z0, int upper, double want)
@@ -670,14 +670,15 @@ static void fd_check(double z0, double phibar, double *ef, double *ed, int *used
 
 static void test_bagnold_fd(int full)
 {
-    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 12.0};
+    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 6.0};
     const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.3};
     double ef = 0.0, ed = 0.0;
     int i, f, j, used = 0, np = full ? 400 : 40;
     for (i = 0; i < 5; i++)
         for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 3.0 * fac[f]), &ef, &ed, &used);
-    for (f = 0; f < 2; f++)
-        for (j = 1; j < np; j++) fd_check(fac[f] / 12.0, (double)j / np, &ef, &ed, &used);
+    for (i = 6; i <= 12; i += 6) /* z0 = 1/6, the switch, and 1/12, where S(L) changes piece */
+        for (f = 0; f < 2; f++)
+            for (j = 1; j < np; j++) fd_check(fac[f] / i, (double)j / np, &ef, &ed, &used);
     for (i = 0; i < 2; i++)
         for (j = 0; j < 6; j++)
             for (f = 0; f < 2; f++) {
@@ -692,7 +693,7 @@ static void test_bagnold_fd(int full)
             for (i = 0; i < 2; i++) fd_check(fdz[i], phibar_at(fdz[i], 0, 39.0 / (j + 1) * fac[f]), &ef, &ed, &used);
     for (i = 0; i < 5; i++)
         for (j = 1; j <= 15; j++) fd_check(xz[i], 1.0 - pow(10.0, -j), &ef, &ed, &used);
-    CHECK(used == 217 + 2 * (np - 1), "bagnold one variable: %d points", used);
+    CHECK(used == 217 + 4 * (np - 1), "bagnold one variable: %d points", used);
     if (full) printf("bagnold one variable: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 

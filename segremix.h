@@ -4710,13 +4710,19 @@ static const double segremix__mf_tf[308] = {
     0.0, 0.0, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0};
 /* S(z) = int_0^inf (1 + u/z)^{3/2} e^-u du: for z >= 12 in t = 24/z - 1 (15 coefficients), on
-   [6,12] in t = (z - 9)/3 (24); within 2e-16 relative */
+   [3,6] and [6,12] in t linear (24 each); within 2e-16 relative */
 static const double segremix__mf_ts[15] = {
     1.0637764972145336, 0.06502881267299593, 0.0012294176666999086, -2.1720610349659247e-05,
     1.0821404048871472e-06, -8.487336729552225e-08, 8.838895508470447e-09, -1.1264325032152171e-09,
     1.6750418934049553e-10, -2.8199651593331557e-11, 5.2558131477538135e-12, -1.0402568421317627e-12,
     2.2465343322005187e-13, -7.000922015567495e-14, 1.8082892879550138e-14};
-static const double segremix__mf_tsl[24] = {
+static const double segremix__mf_tsl[48] = {
+    1.3671766998566781, -0.13282330014332186, 0.04751974158306247, -0.016857245403547067,
+    0.005939967697872455, -0.0020817223868697084, 0.0007262997957794083, -0.00025245157000980373,
+    8.746899703845285e-05, -3.0223048789377003e-05, 1.0418070231110293e-05, -3.5836722629832465e-06,
+    1.2304195550311486e-06, -4.217663969047682e-07, 1.444551171765253e-07, -4.9388989942106195e-08,
+    1.6717348591333935e-08, -5.690308872155691e-09, 2.090400376621156e-09, -7.193492280858094e-10,
+    1.4407638483237765e-10, -4.585186808986587e-11, 5.388882758864691e-11, -1.8829527376279975e-11,
     1.1754797577702216, -0.06130060557444617, 0.021330889512794157, -0.007397991600330253,
     0.0025584755280708116, -0.0008826206968446282, 0.0003038263801892922, -0.00010438678674048319,
     3.580357209921063e-05, -1.226156053425311e-05, 4.1934392269506904e-06, -1.4323740341972757e-06,
@@ -4726,8 +4732,9 @@ static const double segremix__mf_tsl[24] = {
 
 static double segremix__mf_S(double z)
 {
-    const double *m = z >= 12.0 ? segremix__mf_ts : segremix__mf_tsl;
-    double t = z >= 12.0 ? 24.0 / z - 1.0 : (z - 9.0) / 3.0; /* z >= 6 */
+    /* z >= 3: [3,6], [6,12] or beyond */
+    const double *m = z >= 12.0 ? segremix__mf_ts : segremix__mf_tsl + (z >= 6.0 ? 24 : 0);
+    double t = z >= 12.0 ? 24.0 / z - 1.0 : z >= 6.0 ? (z - 9.0) / 3.0 : (2.0 * z - 9.0) / 3.0;
     int j = z >= 12.0 ? 14 : 23;
     double s = m[j];
     for (j--; j >= 0; j--) s = s * t + m[j];
@@ -4781,7 +4788,7 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
 }
 
 /* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 3 below the
-   centre and L = 1/z0 >= 6: the part of the Fermi-Dirac integrals below the base,
+   centre and L = 1/z0 >= 3: the part of the Fermi-Dirac integrals below the base,
    T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the same with w, taken off them:
      int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
      int_0^1 y^{3/2} w dzeta = z0^{5/2} ((3/2) F_{1/2}(mu) - T_1),
@@ -4824,6 +4831,97 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
     *F = (5.0 / 3.0) * ((phibar - 0.4) + s * (z0 * zz * p[1] - z0 * base * t0));
     f = (1.5 * zz * p[0] - base * t1) / (1.0 / (1.0 + E) - base / (1.0 + q));
     *dF = (5.0 / 3.0) * (1.0 - f);
+}
+
+/* BAGNOLD, kappa = 0, a column short in x (L = 1/z0 <= 7): one Gauss-Jacobi rule for the
+   weight y^{3/2} on [0,1] (y = 1 - zeta), wherever the centre lies. In the logit
+   x = x_t + y/z0 (x_t at the surface) the y^{3/2} parts are sums of the logistic alone,
+     int_0^1 y^{3/2} phi dy = sum W_i phi(x_i),  int_0^1 y^{3/2} w~ dy = sum W_i w~(x_i),
+   w~ = e^{|x*|} phi (1 - phi) (x* the point of the column nearest x = 0, as segremix__mf_one),
+   and int_0^1 w~ dy = z0 (1 - e^-L)/((1 + e^-|x_t|)(1 + e^-|x_b|)) in closed form: one
+   exponential a node, no square root. Every singularity of phi lies at Im x = +-pi, so N
+   follows L: the rules N = 8 .. 24 (nodes s and weights W, from the Jacobi matrix at 40 digits,
+   exact for degree 2N - 1) serve up to the L of segremix__mf_gj_L, one rule above the least N
+   whose F and dF agree with N = 96 to 6e-16 and 5e-14 over phibar in (0,1). */
+static const unsigned char segremix__mf_gj_n[5] = {8, 12, 16, 20, 24};
+static const unsigned char segremix__mf_gj_off[5] = {0, 8, 20, 36, 56};
+static const double segremix__mf_gj_L[5] = {1.0, 2.0, 3.5, 5.0, 7.0};
+static const double segremix__mf_gj_s[80] = {
+    0.05791174814815122, 0.1646563927194336, 0.30931172351197667, 0.47537027734628423,
+    0.6438645194882265, 0.7955468717176367, 0.9130926522684727, 0.9831029576569612,
+    0.028493679839790433, 0.08265024157537047, 0.16005817516270754, 0.256394994958856,
+    0.3662718776192695, 0.4835412595725345, 0.6016416551199844, 0.7139650102763953,
+    0.8142265655323051, 0.8968167385212248, 0.9571160770219719, 0.9917649012701784,
+    0.016873595235724983, 0.04932477692603808, 0.09664489474097687, 0.1572739008906192,
+    0.2292073256310762, 0.3100661354860229, 0.39717590661265456, 0.4876553975147749,
+    0.5785118859345766, 0.6667401725542351, 0.7494219923919722, 0.8238225542479246,
+    0.8874810310489483, 0.9382920732494106, 0.9745760679198988, 0.9951412448390269,
+    0.011139225901043685, 0.03268570106918851, 0.06440957571099418, 0.10562210623632118,
+    0.1554247740778069, 0.2127312251396638, 0.2762912866699015, 0.3447183146973113,
+    0.41651946848378946, 0.49012828785414947, 0.5639388719797624, 0.6363409169093733,
+    0.7057548486325438, 0.770666285948772, 0.8296590823521287, 0.8814462288152733,
+    0.9248979527407845, 0.9590664423845094, 0.9832069320431973, 0.9967982554860154,
+    0.007897570674841738, 0.023223219595576973, 0.045910105318061965, 0.07560986194837163,
+    0.11186375017706998, 0.1541114015544615, 0.20169970500092177, 0.25389295523048827,
+    0.309884242597823, 0.36880793391467104, 0.4297530578152849, 0.4917773897715193,
+    0.5539220197419694, 0.615226177544285, 0.6747420868999275, 0.7315496186116324,
+    0.7847705164626618, 0.8335819761558011, 0.8772293679929459, 0.9150379084774192,
+    0.9464231070357614, 0.9708998562113479, 0.9880902189030905, 0.9977323160004294};
+static const double segremix__mf_gj_w[80] = {
+    0.0011610230426352182, 0.008561760496781147, 0.027246077116022494, 0.05589376713874087,
+    0.08432026295894175, 0.09737933015550537, 0.08340722240030535, 0.042030556691067804,
+    0.00019919367776667182, 0.0015777274154757867, 0.0056152998696684855, 0.013512262566013273,
+    0.02541309449886375, 0.03994364398460304, 0.05427261809507331, 0.06472833400069564,
+    0.06780522554561355, 0.061249045092475564, 0.044867479219144885, 0.020816076034606053,
+    5.3969730789168e-05, 0.00043933804737801953, 0.0016306426609195247, 0.004156984744266766,
+    0.008429801142547743, 0.014580853727278464, 0.022349328100604648, 0.03104752399814665,
+    0.03961872844633281, 0.04678171189194574, 0.051237806939635484, 0.05190254794137165,
+    0.04811731723700088, 0.039798869078677995, 0.027496261128635104, 0.012358315184469356,
+    1.9147512702465283e-05, 0.00015796350991452443, 0.0005983029176434909, 0.001567829741139177,
+    0.003293516675481378, 0.005951219789622726, 0.009619121287971103, 0.014242460258514705,
+    0.019615542961721973, 0.025384726352682893, 0.03107320979193009, 0.03612543766087709,
+    0.03996612365155547, 0.042066740018204644, 0.04201107453962101, 0.03955132454537268,
+    0.03464720815722178, 0.027482645956402325, 0.018457853196438615, 0.008168551474981845,
+    8.11303006705252e-06, 6.743464346186165e-05, 0.00025832832967287114, 0.0006873803545196093,
+    0.0014723233002558493, 0.002724541156328615, 0.00453105374041102, 0.0069379671084282704,
+    0.009937266864955639, 0.013458531339342895, 0.017366679532141393, 0.021466288555400354,
+    0.02551237270477751, 0.029226873401482487, 0.03231952852047644, 0.03451132795081225,
+    0.035558465378192704, 0.03527459448020303, 0.03354930285080944, 0.03036102182078996,
+    0.025783072079306465, 0.019982188196394402, 0.013209904165946017, 0.005795440495823871};
+
+static void segremix__mf_bag_jacobi(double z0, double phibar, double xt, double *F, double *dF)
+{
+    double L = 1.0 / z0, xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0);
+    double e[28], J = 0.0, J1 = 0.0, W, exs, eml;
+    const double *s, *w;
+    int r = 0, n, i;
+    while (r < 4 && L > segremix__mf_gj_L[r]) r++;
+    n = segremix__mf_gj_n[r];
+    s = segremix__mf_gj_s + segremix__mf_gj_off[r];
+    w = segremix__mf_gj_w + segremix__mf_gj_off[r];
+    for (i = 0; i < n; i++) e[i] = -SEGREMIX_FABS(xt + L * s[i]);
+    e[n] = -SEGREMIX_FABS(xt);
+    e[n + 1] = -SEGREMIX_FABS(xb);
+    e[n + 2] = -L;
+    e[n + 3] = -segremix__min(xs, 600.0);
+    segremix__mf_vmath(0, n + 4, e); /* e^-|x| at the nodes, the ends, e^-L, e^-|x*| */
+    exs = 1.0 / e[n + 3];
+    eml = L < 0.6931471805599453 ? -SEGREMIX_EXPM1(-L) : 1.0 - e[n + 2];
+    if (xs <= 600.0)
+        for (i = 0; i < n; i++) {
+            double q = 1.0 / (1.0 + e[i]);
+            J += w[i] * (xt + L * s[i] >= 0.0 ? q : e[i] * q);
+            J1 += w[i] * (e[i] * exs) * (q * q);
+        }
+    else /* e^-|x| may underflow where the scaled weight does not */
+        for (i = 0; i < n; i++) {
+            double x = xt + L * s[i], q = 1.0 / (1.0 + e[i]);
+            J += w[i] * (x >= 0.0 ? q : e[i] * q);
+            J1 += w[i] * SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) * (q * q);
+        }
+    W = z0 * eml / ((1.0 + e[n]) * (1.0 + e[n + 1]));
+    *F = (5.0 / 3.0) * (phibar - J);
+    *dF = (5.0 / 3.0) * (1.0 - J1 / W);
 }
 
 /* ---- segremix_mean_flux with the asymmetric flux, 0 < kappa < 1 ----
@@ -5613,9 +5711,19 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 3.0 && z0 <= 1.0 / 6.0) {
-                /* the centre 3 or more above the base (z0 <= 1/6: below 1/6 the panels cost less, measured
-                   interleaved): the complete Fermi-Dirac integrals */
+            if (profile == SEGREMIX_PROFILE_BAGNOLD && z0 >= 1.0 / 7.0) {
+                /* (from L = 7 down the rule costs less than the forms below; at L = 10,
+                   N = 32, 1.1x more, measured interleaved) */
+                segremix__mf_bag_jacobi(z0, phibar, dL - b, &f, &df);
+                *F = segremix__min(1.0, segremix__max(0.0, f));
+                if (dF) *dF = df;
+                return SEGREMIX_OK;
+            }
+            if (profile == SEGREMIX_PROFILE_BAGNOLD && z0 <= 1.0 / 3.0 &&
+                a + dL >= (z0 <= 1.0 / 6.0 ? 3.0 : 6.0)) {
+                /* the centre 3 or more above the base: the complete Fermi-Dirac integrals (for
+                   1/6 < z0 <= 1/3 from 6 on: the tail's series is longer there than the panels,
+                   measured interleaved) */
                 segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;

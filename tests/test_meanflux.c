@@ -637,7 +637,9 @@ static void test_merged_panels(int full)
    before, with the panels: 3.8e-13 and 5.5e-12). On both sides (0.999 and 1.001) of: X = 3 at
    five z0; z0 = 1/6 and 1/12 (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the Fermi-Dirac
    form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.3); the points where the
-   number of tail terms changes, X = 39/(K + 1); and phibar up to 1 - 1e-15, where mu << 0. */
+   number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15, where mu << 0; and
+   the L = 1/z0 up to which each Gauss-Jacobi rule serves (z0 >= 1/7), phibar 1e-300 to
+   1 - 1e-12. */
 static double phibar_at(double z0, int upper, double want)
 {
     /* the phibar whose X = c/z0 (upper = 0) or mu = (1 - c)/z0 (upper = 1) is want */
@@ -672,6 +674,7 @@ static void test_bagnold_fd(int full)
 {
     const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 6.0};
     const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.3};
+    const double gjl[] = {1.0, 2.0, 3.5, 5.0, 7.0};
     double ef = 0.0, ed = 0.0;
     int i, f, j, used = 0, np = full ? 400 : 40;
     for (i = 0; i < 5; i++)
@@ -693,7 +696,15 @@ static void test_bagnold_fd(int full)
             for (i = 0; i < 2; i++) fd_check(fdz[i], phibar_at(fdz[i], 0, 39.0 / (j + 1) * fac[f]), &ef, &ed, &used);
     for (i = 0; i < 5; i++)
         for (j = 1; j <= 15; j++) fd_check(xz[i], 1.0 - pow(10.0, -j), &ef, &ed, &used);
-    CHECK(used == 217 + 4 * (np - 1), "bagnold one variable: %d points", used);
+    for (i = 0; i < 5; i++) /* the Gauss-Jacobi rules' L (L = 7: also z0 = 1/7, the switch) */
+        for (f = 0; f < 2; f++) {
+            double z0 = 1.0 / (gjl[i] * fac[f]);
+            for (j = 1; j < np; j++) fd_check(z0, (double)j / np, &ef, &ed, &used);
+            fd_check(z0, 1e-300, &ef, &ed, &used);
+            fd_check(z0, 1e-12, &ef, &ed, &used);
+            fd_check(z0, 1.0 - 1e-12, &ef, &ed, &used);
+        }
+    CHECK(used == 247 + 14 * (np - 1), "bagnold one variable: %d points", used);
     if (full) printf("bagnold one variable: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 

@@ -4710,19 +4710,13 @@ static const double segremix__mf_tf[308] = {
     0.0, 0.0, 0.0, 0.0,
     0.0, 0.0, 0.0, 0.0};
 /* S(z) = int_0^inf (1 + u/z)^{3/2} e^-u du: for z >= 12 in t = 24/z - 1 (15 coefficients), on
-   [3,6] and [6,12] in t linear (24 each); within 2e-16 relative */
+   [6,12] in t = (z - 9)/3 (24); within 2e-16 relative */
 static const double segremix__mf_ts[15] = {
     1.0637764972145336, 0.06502881267299593, 0.0012294176666999086, -2.1720610349659247e-05,
     1.0821404048871472e-06, -8.487336729552225e-08, 8.838895508470447e-09, -1.1264325032152171e-09,
     1.6750418934049553e-10, -2.8199651593331557e-11, 5.2558131477538135e-12, -1.0402568421317627e-12,
     2.2465343322005187e-13, -7.000922015567495e-14, 1.8082892879550138e-14};
-static const double segremix__mf_tsl[48] = {
-    1.3671766998566781, -0.13282330014332186, 0.04751974158306247, -0.016857245403547067,
-    0.005939967697872455, -0.0020817223868697084, 0.0007262997957794083, -0.00025245157000980373,
-    8.746899703845285e-05, -3.0223048789377003e-05, 1.0418070231110293e-05, -3.5836722629832465e-06,
-    1.2304195550311486e-06, -4.217663969047682e-07, 1.444551171765253e-07, -4.9388989942106195e-08,
-    1.6717348591333935e-08, -5.690308872155691e-09, 2.090400376621156e-09, -7.193492280858094e-10,
-    1.4407638483237765e-10, -4.585186808986587e-11, 5.388882758864691e-11, -1.8829527376279975e-11,
+static const double segremix__mf_tsl[24] = {
     1.1754797577702216, -0.06130060557444617, 0.021330889512794157, -0.007397991600330253,
     0.0025584755280708116, -0.0008826206968446282, 0.0003038263801892922, -0.00010438678674048319,
     3.580357209921063e-05, -1.226156053425311e-05, 4.1934392269506904e-06, -1.4323740341972757e-06,
@@ -4732,9 +4726,9 @@ static const double segremix__mf_tsl[48] = {
 
 static double segremix__mf_S(double z)
 {
-    /* z >= 3: [3,6], [6,12] or beyond */
-    const double *m = z >= 12.0 ? segremix__mf_ts : segremix__mf_tsl + (z >= 6.0 ? 24 : 0);
-    double t = z >= 12.0 ? 24.0 / z - 1.0 : z >= 6.0 ? (z - 9.0) / 3.0 : (2.0 * z - 9.0) / 3.0;
+    /* z >= 6: [6,12] or beyond */
+    const double *m = z >= 12.0 ? segremix__mf_ts : segremix__mf_tsl;
+    double t = z >= 12.0 ? 24.0 / z - 1.0 : (z - 9.0) / 3.0;
     int j = z >= 12.0 ? 14 : 23;
     double s = m[j];
     for (j--; j >= 0; j--) s = s * t + m[j];
@@ -4788,8 +4782,8 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
 }
 
 /* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 3 below the
-   centre and L = 1/z0 >= 3: the part of the Fermi-Dirac integrals below the base,
-   T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the same with w, taken off them:
+   centre and L = 1/z0 > 7 (the Gauss-Jacobi rule serves z0 >= 1/7): the part of the
+   Fermi-Dirac integrals below the base, T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the same with w, taken off them:
      int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
      int_0^1 y^{3/2} w dzeta = z0^{5/2} ((3/2) F_{1/2}(mu) - T_1),
      int_0^1 w dzeta = z0 (1 - sigma(mu) - sigma(X)),
@@ -5719,11 +5713,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            if (profile == SEGREMIX_PROFILE_BAGNOLD && z0 <= 1.0 / 3.0 &&
-                a + dL >= (z0 <= 1.0 / 6.0 ? 3.0 : 6.0)) {
-                /* the centre 3 or more above the base: the complete Fermi-Dirac integrals (for
-                   1/6 < z0 <= 1/3 from 6 on: the tail's series is longer there than the panels,
-                   measured interleaved) */
+            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 3.0) {
+                /* (z0 < 1/7) the centre 3 or more above the base: the complete Fermi-Dirac
+                   integrals */
                 segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;

@@ -631,15 +631,16 @@ static void test_merged_panels(int full)
     if (full) printf("merged panels: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 
-/* BAGNOLD, kappa = 0, in one variable (stop 17): the Fermi-Dirac form, taken where the base is
-   X = c/z0 >= 3 below the centre and z0 <= 1/6, and the side above the centre in closed form
-   elsewhere, against the references to 2e-13 in F and 1e-11 in dF (the columns' largest errors
-   before, with the panels: 3.8e-13 and 5.5e-12). On both sides (0.999 and 1.001) of: X = 3 at
-   five z0; z0 = 1/6 and 1/12 (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the Fermi-Dirac
-   form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.3); the points where the
-   number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15, where mu << 0; and
-   the L = 1/z0 up to which each Gauss-Jacobi rule serves (z0 >= 1/7), phibar 1e-300 to
-   1 - 1e-12. */
+/* BAGNOLD, kappa = 0, in one variable (stop 17), against the references to 2e-13 in F and
+   1e-11 in dF (the columns' largest errors before, with the panels: 3.8e-13 and 5.5e-12):
+   the Gauss-Jacobi rule over the column (z0 >= 1/7); below that, the Fermi-Dirac form where
+   the base is X = c/z0 >= 3 below the centre, and elsewhere the side above the centre in
+   closed form. On both sides (0.999 and 1.001) of: X = 3 at five z0; z0 = 1/7 and 1/12
+   (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the
+   Fermi-Dirac form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.13); the
+   points where the number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15,
+   where mu << 0; and the L = 1/z0 up to which each Gauss-Jacobi rule serves, phibar 1e-300
+   to 1 - 1e-12. */
 static double phibar_at(double z0, int upper, double want)
 {
     /* the phibar whose X = c/z0 (upper = 0) or mu = (1 - c)/z0 (upper = 1) is want */
@@ -672,14 +673,14 @@ static void fd_check(double z0, double phibar, double *ef, double *ed, int *used
 
 static void test_bagnold_fd(int full)
 {
-    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 6.0};
-    const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.3};
+    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 7.5};
+    const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.13};
     const double gjl[] = {1.0, 2.0, 3.5, 5.0, 7.0};
     double ef = 0.0, ed = 0.0;
     int i, f, j, used = 0, np = full ? 400 : 40;
     for (i = 0; i < 5; i++)
         for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 3.0 * fac[f]), &ef, &ed, &used);
-    for (i = 6; i <= 12; i += 6) /* z0 = 1/6, the switch, and 1/12, where S(L) changes piece */
+    for (i = 7; i <= 12; i += 5) /* z0 = 1/7, the switch to the rule, and 1/12, where S(L) changes piece */
         for (f = 0; f < 2; f++)
             for (j = 1; j < np; j++) fd_check(fac[f] / i, (double)j / np, &ef, &ed, &used);
     for (i = 0; i < 2; i++)

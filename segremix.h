@@ -4781,9 +4781,10 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
     s[2] += z0 * h;
 }
 
-/* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 3 below the
+/* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 4.5 below the
    centre and L = 1/z0 > 7 (the Gauss-Jacobi rule serves z0 >= 1/7): the part of the
-   Fermi-Dirac integrals below the base, T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the same with w, taken off them:
+   Fermi-Dirac integrals below the base, T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the
+   same with w, taken off them:
      int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
      int_0^1 y^{3/2} w dzeta = z0^{5/2} ((3/2) F_{1/2}(mu) - T_1),
      int_0^1 w dzeta = z0 (1 - sigma(mu) - sigma(X)),
@@ -5713,9 +5714,10 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 3.0) {
-                /* (z0 < 1/7) the centre 3 or more above the base: the complete Fermi-Dirac
-                   integrals */
+            if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 4.5) {
+                /* (z0 < 1/7) the centre 4.5 or more above the base: the complete Fermi-Dirac
+                   integrals (from 3 on, their tail's longer series costs more than the panels at
+                   z0 ~ 0.1, measured interleaved: the dearest calls 1.15-1.3x) */
                 segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;

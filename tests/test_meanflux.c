@@ -634,8 +634,8 @@ static void test_merged_panels(int full)
 /* BAGNOLD, kappa = 0, in one variable (stop 17), against the references to 2e-13 in F and
    1e-11 in dF (the columns' largest errors before, with the panels: 3.8e-13 and 5.5e-12):
    the Gauss-Jacobi rule over the column (z0 >= 1/7); below that, the Fermi-Dirac form where
-   the base is X = c/z0 >= 3 below the centre, and elsewhere the side above the centre in
-   closed form. On both sides (0.999 and 1.001) of: X = 3 at five z0; z0 = 1/7 and 1/12
+   the base is X = c/z0 >= 4.5 below the centre, and elsewhere the side above the centre in
+   closed form. On both sides (0.999 and 1.001) of: X = 4.5 at five z0; z0 = 1/7 and 1/12
    (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the
    Fermi-Dirac form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.13); the
    points where the number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15,
@@ -679,7 +679,7 @@ static void test_bagnold_fd(int full)
     double ef = 0.0, ed = 0.0;
     int i, f, j, used = 0, np = full ? 400 : 40;
     for (i = 0; i < 5; i++)
-        for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 3.0 * fac[f]), &ef, &ed, &used);
+        for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 4.5 * fac[f]), &ef, &ed, &used);
     for (i = 7; i <= 12; i += 5) /* z0 = 1/7, the switch to the rule, and 1/12, where S(L) changes piece */
         for (f = 0; f < 2; f++)
             for (j = 1; j < np; j++) fd_check(fac[f] / i, (double)j / np, &ef, &ed, &used);

@@ -633,11 +633,11 @@ static void test_merged_panels(int full)
 
 /* BAGNOLD, kappa = 0, in one variable (stop 17), against the references to 2e-13 in F and
    1e-11 in dF (the columns' largest errors before, with the panels: 3.8e-13 and 5.5e-12):
-   the Gauss-Jacobi rule over the column (z0 >= 1/7); below that, the Fermi-Dirac form where
+   the Gauss-Jacobi rule over the column (z0 >= 0.1); below that, the Fermi-Dirac form where
    the base is X = c/z0 >= 4.5 below the centre, and elsewhere the side above the centre in
-   closed form. On both sides (0.999 and 1.001) of: X = 4.5 at five z0; z0 = 1/7 and 1/12
+   closed form. On both sides (0.999 and 1.001) of: X = 4.5 at five z0; z0 = 0.1 and 1/12
    (where S(L) changes piece); every piece of mu = (1 - c)/z0 (0, 2, 5, 10, 18, 32) in the
-   Fermi-Dirac form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.1, 0.13); the
+   Fermi-Dirac form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.06, 0.09); the
    points where the number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15,
    where mu << 0; and the L = 1/z0 up to which each Gauss-Jacobi rule serves, phibar 1e-300
    to 1 - 1e-12. */
@@ -673,14 +673,14 @@ static void fd_check(double z0, double phibar, double *ef, double *ed, int *used
 
 static void test_bagnold_fd(int full)
 {
-    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.08, 1.0 / 7.5};
-    const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.1, 0.13};
-    const double gjl[] = {1.0, 2.0, 3.5, 5.0, 7.0};
+    const double fac[] = {0.999, 1.001}, xz[] = {0.002, 0.01, 0.04, 0.06, 0.09};
+    const double mub[] = {1e-3, 2.0, 5.0, 10.0, 18.0, 32.0}, fdz[] = {0.004, 0.02}, upz[] = {0.03, 0.06, 0.09};
+    const double gjl[] = {1.5, 3.0, 4.0, 6.0, 8.0, 9.0, 10.0};
     double ef = 0.0, ed = 0.0;
     int i, f, j, used = 0, np = full ? 400 : 40;
     for (i = 0; i < 5; i++)
         for (f = 0; f < 2; f++) fd_check(xz[i], phibar_at(xz[i], 0, 4.5 * fac[f]), &ef, &ed, &used);
-    for (i = 7; i <= 12; i += 5) /* z0 = 1/7, the switch to the rule, and 1/12, where S(L) changes piece */
+    for (i = 10; i <= 12; i += 2) /* z0 = 0.1, the switch to the rule, and 1/12, where S(L) changes piece */
         for (f = 0; f < 2; f++)
             for (j = 1; j < np; j++) fd_check(fac[f] / i, (double)j / np, &ef, &ed, &used);
     for (i = 0; i < 2; i++)
@@ -697,7 +697,7 @@ static void test_bagnold_fd(int full)
             for (i = 0; i < 2; i++) fd_check(fdz[i], phibar_at(fdz[i], 0, 39.0 / (j + 1) * fac[f]), &ef, &ed, &used);
     for (i = 0; i < 5; i++)
         for (j = 1; j <= 15; j++) fd_check(xz[i], 1.0 - pow(10.0, -j), &ef, &ed, &used);
-    for (i = 0; i < 5; i++) /* the Gauss-Jacobi rules' L (L = 7: also z0 = 1/7, the switch) */
+    for (i = 0; i < 7; i++) /* the Gauss-Jacobi rules' L (L = 10: also z0 = 0.1, the switch) */
         for (f = 0; f < 2; f++) {
             double z0 = 1.0 / (gjl[i] * fac[f]);
             for (j = 1; j < np; j++) fd_check(z0, (double)j / np, &ef, &ed, &used);
@@ -705,7 +705,7 @@ static void test_bagnold_fd(int full)
             fd_check(z0, 1e-12, &ef, &ed, &used);
             fd_check(z0, 1.0 - 1e-12, &ef, &ed, &used);
         }
-    CHECK(used == 247 + 14 * (np - 1), "bagnold one variable: %d points", used);
+    CHECK(used == 259 + 18 * (np - 1), "bagnold one variable: %d points", used);
     if (full) printf("bagnold one variable: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 

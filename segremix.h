@@ -720,11 +720,15 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    u/ubar, dF = u(phibar)/ubar), phibar = 0 and 1.
    Method: where the logistic layer lies 28 z0 inside the column and z0 <= 1/56, Sommerfeld's
    expansion (exact for LINEAR: F = G(c) + (pi^2/3)(1-alpha) z0^2, dF = g(c), G = int_0 g,
-   c the centre of (3.4); five terms for BAGNOLD); elsewhere LINEAR with z0 < 1 in closed
-   form (that of kappa below, at kappa = 0) where its rounding bound allows, and otherwise a
-   fixed composite 12-point
-   Gauss-Legendre rule in x = |zeta - c|/z0 on each side of c (at most 96 nodes, 120 for
-   BAGNOLD), with the surface panel mapped for BAGNOLD's (1-zeta)^{3/2}. No iteration.
+   c the centre of (3.4); five terms for BAGNOLD). Elsewhere BAGNOLD needs only the
+   (1-zeta)^{3/2} parts, in one variable: for z0 >= 0.1 one Gauss-Jacobi rule for that weight
+   over the column (8 to 32 nodes); below, where c >= 4.5 z0, the complete Fermi-Dirac
+   integrals F_{1/2}, F_{3/2} of (1 - c)/z0 (tabulated polynomials) less a short series for
+   their part below the base; else the part above c in closed form (tabulated the same way)
+   and the part below by a composite 12-point Gauss-Legendre rule in x = |zeta - c|/z0.
+   LINEAR with z0 < 1 in closed form (that of kappa below, at kappa = 0) where its rounding
+   bound allows, and otherwise the composite rule on each side of c (at most 96 nodes). No
+   iteration.
    kappa > 0 (kappa == 0 takes the path above unchanged): where the layer lies well inside
    the column (the logit of phi beyond +-36 at base and surface, z0/(1 - kappa) <=
    (1 - phibar)/28), Sommerfeld's series about phibar itself, whose moments follow from the
@@ -741,16 +745,17 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
-   2.4e-15 (LINEAR), 3.8e-13 (BAGNOLD); in dF 7.4e-14 (LINEAR), 5.5e-12 (BAGNOLD); with
+   2.4e-15 (LINEAR), 3.9e-14 (BAGNOLD); in dF 7.4e-14 (LINEAR), 8.4e-13 (BAGNOLD); with
    kappa (a second reference, quadrature in zeta with Newton per point; kappa 1e-8, 0.3, 0.6,
    0.89, 0.99, 0.9999) at most 5.4e-15 (LINEAR) and 3.8e-13 (BAGNOLD) in F, 2.4e-13 and
    3.1e-12 in dF (make check-meanflux).
    Cost (`make bench-meanflux`, gcc -O2, the least of five runs on a Zen 3 core; means over
    phibar and bands of z0, and the dearest single call of a grid; docs/integration.md
-   section 10): PLUG 8 ns; LINEAR 16-180 ns, at most 190 ns a call (z0 ~ 1); BAGNOLD 33-295
-   ns, 400 ns at most (z0 ~ 0.03: both sides' panels). kappa > 0: LINEAR 43-195 ns, at most
-   230-240 ns; BAGNOLD 85-212 ns where z0 < 1e-3 and kappa <= 0.9 (the series), 238-247 ns
-   from z0 = 1 up (one panel), 400-960 ns between and up to 1.35 us a call (the split
+   section 10): PLUG 8 ns; LINEAR 16-180 ns, at most 190 ns a call (z0 ~ 1); BAGNOLD 29-164
+   ns, 272 ns at most (z0 ~ 0.06, c within 4.5 z0 of the base: the panels below it).
+   kappa > 0: LINEAR 43-195 ns, at most 230-240 ns; BAGNOLD 85-212 ns where z0 < 1e-3 and
+   kappa <= 0.9 (the series), 238-247 ns from z0 = 1 up (one panel), 400-960 ns between and
+   up to 1.35 us a call (the split
    panels: a log1p a node for its position, more panels below the centre when
    kappa > 0.63), over the 300 ns aimed for.
    Thread-safe (pure function). */
@@ -6070,6 +6075,9 @@ SEGREMIX__PRECISE_END
                          flux) and segremix_step_var, segremix_profile_shear; the coarse
                          regime on whole-layer unions with a limited linear remap back;
                          segremix_mean_flux (with kappa: the asymmetric steady state;
+                         BAGNOLD at kappa = 0 in one variable: a Gauss-Jacobi rule
+                         for (1-zeta)^{3/2}, the Fermi-Dirac integrals F_1/2 and F_3/2,
+                         the side above the centre in closed form;
                          LINEAR in closed form below z0 = 1; one Gauss panel over a
                          column short in the logit, 6 to 40 nodes by its length, with
                          exp, expm1 and log1p inline, two an instruction on SSE2);

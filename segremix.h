@@ -4800,12 +4800,14 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
    divided by e^mu (the table's F_j e^-mu; e^{-X} e^{-mu} = e^-L), so that nothing underflows
    as phibar -> 1; the sum goes to k = K where the first term left out is below e^-39 of the
    column's own w (K X >= 39 - X, or 39 - L for mu <= 0). */
-static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, double *F, double *dF)
+static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, double cu, double *F,
+                                double *dF)
 {
     double E = SEGREMIX_EXP(-SEGREMIX_FABS(mu)), q = SEGREMIX_EXP(-X), p[2], t, zz = z0 * SEGREMIX_SQRT(z0);
-    double s = 1.0, base = q, t0 = 0.0, t1 = 0.0, f, r, lb = mu <= 0.0 ? 1.0 / z0 : X;
+    double s = 1.0, base = q, t0 = 0.0, t1 = 0.0, f, r, lb = mu <= 0.0 ? 1.0 / z0 : X, z12, z32;
     /* the first term left out, base e^{-K X} against 1 (base = e^-X, or e^-L for mu <= 0) */
     int k, K = lb >= 39.0 ? 0 : (int)SEGREMIX_CEIL((39.0 - lb) / X);
+    /* z12 = z0^{3/2} F_{1/2}, z32 = z0^{5/2} F_{3/2} */
     if (mu <= 0.0) {
         segremix__mf_poly2(segremix__mf_tf, 2.0 * E - 1.0, p);
         s = E;
@@ -4813,11 +4815,17 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
     } else if (mu < 32.0) {
         int i = segremix__mf_tpiece(mu, &t);
         segremix__mf_poly2(segremix__mf_tf + 44 * (i + 1), t, p);
+    }
+    if (mu < 32.0) {
+        z12 = zz * p[0];
+        z32 = z0 * zz * p[1];
     } else {
-        double m12 = mu * SEGREMIX_SQRT(mu); /* the table holds F_j / mu^{j+1} */
+        /* the table holds F_j / mu^{j+1}, and z0 mu = cu (mu^{5/2} alone can overflow: with
+           z0 = 4.5e-147 it gave 0 times Inf, found by tests/fuzz/fuzz_meanflux.c) */
+        double c12 = cu * SEGREMIX_SQRT(cu);
         segremix__mf_poly2(segremix__mf_tf + 264, 64.0 / mu - 1.0, p);
-        p[0] *= m12;
-        p[1] *= m12 * mu;
+        z12 = c12 * p[0];
+        z32 = c12 * cu * p[1];
     }
     /* the tail below the base */
     r = 1.0 / z0;
@@ -4828,9 +4836,11 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
         t1 = sk + q * t1;
     }
     /* z0^{5/2} L^{3/2} = z0 */
-    *F = (5.0 / 3.0) * ((phibar - 0.4) + s * (z0 * zz * p[1] - z0 * base * t0));
-    f = (1.5 * zz * p[0] - base * t1) / (1.0 / (1.0 + E) - base / (1.0 + q));
-    *dF = (5.0 / 3.0) * (1.0 - f);
+    *F = (5.0 / 3.0) * ((phibar - 0.4) + s * (z32 - z0 * base * t0));
+    f = (1.5 * z12 - base * t1) / (1.0 / (1.0 + E) - base / (1.0 + q));
+    /* near the base (c ~ 4.5 z0, z0 -> 0) dF -> 0 and 1 - f is round-off: kept >= 0, as it
+       is (found by tests/fuzz/fuzz_meanflux.c: -3.7e-16 at z0 = 1.4e-20, phibar = 1.1e-19) */
+    *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - f);
 }
 
 /* BAGNOLD, kappa = 0, a column short in x (L = 1/z0 <= 10): one Gauss-Jacobi rule for the
@@ -4954,7 +4964,7 @@ static void segremix__mf_bag_jacobi(double z0, double phibar, double xt, double 
         }
     W = z0 * eml / ((1.0 + e[n]) * (1.0 + e[n + 1]));
     *F = (5.0 / 3.0) * (phibar - J);
-    *dF = (5.0 / 3.0) * (1.0 - J1 / W);
+    *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - J1 / W); /* as segremix__mf_bag_fd */
 }
 
 /* ---- segremix_mean_flux with the asymmetric flux, 0 < kappa < 1 ----
@@ -5756,7 +5766,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 /* (z0 < 1/7) the centre 4.5 or more above the base: the complete Fermi-Dirac
                    integrals (from 3 on, their tail's longer series costs more than the panels at
                    z0 ~ 0.1, measured interleaved: the dearest calls 1.15-1.3x) */
-                segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, &f, &df);
+                segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, cu, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
@@ -5791,7 +5801,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 segremix__mf_side(profile, alpha, z0, c, -1.0, c, 1.0, 0, s2);
                 f = segremix__mf_G(profile, alpha, c) + s1[0] - s2[0];
             }
-            df = (s1[1] + s2[1]) / (s1[2] + s2[2]);
+            /* (BAGNOLD's side above the centre in closed form holds its int g w to round-off
+               of z0: kept >= 0, as it is, where z0 itself is near that round-off) */
+            df = segremix__max(0.0, (s1[1] + s2[1]) / (s1[2] + s2[2]));
         }
     }
     *F = segremix__min(1.0, segremix__max(0.0, f));

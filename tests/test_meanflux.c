@@ -731,6 +731,23 @@ static void test_tiny_phibar(void)
                           "tiny phibar: kappa %g %s z0=%g phibar=%g F=%.17g dF=%.17g", kaps[q],
                           k ? "bagnold" : "linear", z0s[j], p, F, dF);
                 }
+    /* phibar a few z0 (the layer at the base; BAGNOLD's Fermi-Dirac form and the closed-form
+       side above the centre): dF came out -3.7e-16 at z0 = 1.4e-20, phibar = 7.8 z0, and F NaN
+       at z0 = 4.5e-147, phibar = 22 z0 (0 times Inf), both found by tests/fuzz/fuzz_meanflux.c */
+    {
+        const double mul[] = {0.5, 2.0, 4.4, 4.6, 7.8, 22.0, 40.0};
+        const double zt[] = {1e-300, 4.5e-147, 1e-55, 1.4e-20, 1e-9, 1e-4};
+        for (k = 0; k < 2; k++)
+            for (i = 0; i < 7; i++)
+                for (j = 0; j < 6; j++) {
+                    int kind = k ? SEGREMIX_PROFILE_BAGNOLD : SEGREMIX_PROFILE_LINEAR;
+                    double F = -1.0, dF = -1.0, p = mul[i] * zt[j];
+                    CHECK(call(kind, 0.3, zt[j], p, &F, &dF) == SEGREMIX_OK && dF >= 0.0 && dF < 2.0 &&
+                              F >= 0.0 && F <= p + 1e-15,
+                          "phibar of a few z0: %s z0=%g phibar=%g F=%.17g dF=%.17g",
+                          k ? "bagnold" : "linear", zt[j], p, F, dF);
+                }
+    }
 }
 
 /* kappa > 0: the limits (S = 0, z0 -> Inf, D = 0 and z0 -> 0 as for kappa = 0, phibar 0

@@ -4553,11 +4553,11 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
    two sides of the split are
      above:  int_c^1 y^{3/2} (phi, w) dzeta = z0^{5/2} int_0^mu (mu - x)^{3/2} (sigma, w) dx
              = cu^{5/2} A_j(mu),  A_j(mu) = int_0^1 (1 - s)^{3/2} (sigma, w)(mu s) ds,
-     the whole column, when the base is past the layer's tail (c/z0 >= 36, 1/z0 >= 36):
-             int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} F_{3/2}(mu),
-             int_0^1 y^{3/2} w dzeta = z0^{5/2} (3/2) F_{1/2}(mu),
+     the whole column, less the part below the base (segremix__mf_bag_fd):
+             int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
+             int_0^1 y^{3/2} w dzeta = z0^{5/2} ((3/2) F_{1/2}(mu) - T_1),
    w = sigma (1 - sigma), F_j(mu) = int_0^inf v^j/(1 + e^{v - mu}) dv the complete
-   Fermi-Dirac integrals (the tail cut off below the base is under z0 e^-36). A_j is analytic
+   Fermi-Dirac integrals. A_j is analytic
    on [0, inf) (singular only on i[pi, inf) and its mirror) and F_j on the real line (poles of
    the integrand at +-i pi), so each is a polynomial of degree 21 in t in [-1,1] on the pieces
    mu in [0,2], [2,5], [5,10], [10,18], [18,32]; beyond 32, A_j mu as a polynomial in
@@ -4566,8 +4566,10 @@ static void segremix__mf_side(int kind, double alpha, double z0, double zs, doub
    Chebyshev interpolation of the integrals at 36 digits (mpmath), truncated where the terms
    fall below 2^-57 of the function, one term spare; in double precision the sums are within
    2e-16 of the function's scale on every piece (the polynomials' coefficients sum to at most
-   1.06 times it). Table layout: piece i, then the two functions (A_0, A_1; F_{1/2},
-   F_{3/2}), 22 coefficients each, lowest power first. */
+   1.06 times it). Layout: by piece, then the two functions, 22 coefficients each, lowest
+   power first; segremix__mf_ta: A_0, A_1 on the five pieces, then A_j mu beyond 32;
+   segremix__mf_tf: F_{1/2}, F_{3/2} for mu <= 0 (divided by e^mu), on the five pieces, then
+   F_j / mu^{j+1} beyond 32. */
 static const double segremix__mf_ta[264] = {
     0.17198326765968697, -0.026950129807840166, 0.0015185125194039262, 0.00037842835197415196,
     -8.284320561014522e-05, -5.07947365496468e-06, 4.205549461967973e-06, -2.890894819524817e-07,
@@ -4787,7 +4789,7 @@ static void segremix__mf_bag_up(double z0, double cu, double mu, double *s)
 }
 
 /* The whole column from F_{1/2}(mu) and F_{3/2}(mu) where the base is X = c/z0 >= 4.5 below the
-   centre and L = 1/z0 > 7 (the Gauss-Jacobi rule serves z0 >= 1/7): the part of the
+   centre and L = 1/z0 > 10 (the Gauss-Jacobi rule serves z0 >= 0.1): the part of the
    Fermi-Dirac integrals below the base, T_0 = int_X^inf (mu + x)^{3/2} sigma dx and T_1 the
    same with w, taken off them:
      int_0^1 y^{3/2} phi dzeta = 2/5 - z0^{5/2} (F_{3/2}(mu) - T_0),
@@ -5707,7 +5709,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
         df = segremix__mf_g(profile, alpha, phibar);
     } else {
         double a = phibar / z0, b = (1.0 - phibar) / z0, s1[3] = {0.0, 0.0, 0.0}, s2[3] = {0.0, 0.0, 0.0};
-        double dL, c, tol = profile == SEGREMIX_PROFILE_BAGNOLD ? 0.5 * z0 : 0.0;
+        double dL, c;
         int lim = phibar <= 0.0 || a < 1e-300; /* F = phibar dF(0), to O(phibar^2) */
         if (lim || phibar >= 1.0) {
             /* the limit shapes: w proportional to e^{-zeta/z0} or e^{-(1-zeta)/z0}; with
@@ -5763,7 +5765,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 return SEGREMIX_OK;
             }
             if (profile == SEGREMIX_PROFILE_BAGNOLD && a + dL >= 4.5) {
-                /* (z0 < 1/7) the centre 4.5 or more above the base: the complete Fermi-Dirac
+                /* (z0 < 0.1) the centre 4.5 or more above the base: the complete Fermi-Dirac
                    integrals (from 3 on, their tail's longer series costs more than the panels at
                    z0 ~ 0.1, measured interleaved: the dearest calls 1.15-1.3x) */
                 segremix__mf_bag_fd(z0, phibar, b - dL, a + dL, cu, &f, &df);
@@ -5771,10 +5773,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 if (dF) *dF = df;
                 return SEGREMIX_OK;
             }
-            /* a column short in x: one panel (x_t = dL - b, L = 1/z0); for BAGNOLD only to
-               L = 3 (z0 >= 1/3), past which the split panels' tabulated e^-x cost less */
+            /* LINEAR, a column short in x: one panel (x_t = dL - b, L = 1/z0) */
             rule = segremix__mf1_rule(profile, 1.0 / z0);
-            if (rule >= 0 && (profile == SEGREMIX_PROFILE_LINEAR || z0 >= 1.0 / 3.0)) {
+            if (rule >= 0 && profile == SEGREMIX_PROFILE_LINEAR) {
                 segremix__mf_one(profile, alpha, z0, 0.0, dL - b, 1.0 / z0, rule, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
@@ -5791,8 +5792,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
             if (c <= 0.0) {
                 segremix__mf_side(profile, alpha, z0, 0.0, 1.0, 1.0, SEGREMIX_EXP(-(-a - dL)), 0, s1);
                 f = s1[0];
-            } else if (c >= 1.0 - tol) {
-                /* x at the surface (c - 1)/z0 = -b + dL, >= -1/2 */
+            } else if (c >= 1.0) {
+                /* x at the surface (c - 1)/z0 = -b + dL, >= 0 (BAGNOLD never comes here: the
+                   forms above take every c >= 4.5 z0) */
                 segremix__mf_side(profile, alpha, z0, 1.0, -1.0, 1.0, SEGREMIX_EXP(-(dL - b)), 0, s2);
                 f = 1.0 - s2[0];
             } else {

@@ -4969,6 +4969,55 @@ static void segremix__mf_bag_jacobi(double z0, double phibar, double xt, double 
     *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - J1 / W); /* as segremix__mf_bag_fd */
 }
 
+/* The same rule with 0 < kappa < 1 (segremix__mf_kappa's logit x, x_b - x_t = L =
+   (1 - kappa phibar)/z0 <= 10). With u = x - x_t, y = z0 u rho(u),
+   rho = 1 + kr ln((1 + omk e^x)/(1 + omk e^{x_t}))/u >= 1 (smooth: its singularities, those
+   of the logarithm, lie at Im x = +-pi as sigma's do), phi dzeta = z0 H'(x) dx with
+   H' = e^x/(1 + omk e^x), and f(phi) dzeta = z0 sigma (1 - sigma) dx:
+     int_0^1 y^{3/2} phi dzeta = (z0 L)^{5/2} sum W_i rho_i^{3/2} H'(x_i),
+     int y^{3/2} f dzeta / int f dzeta = (z0 L)^{3/2} L sum W_i rho_i^{3/2} w~(x_i) / int w~ dx.
+   A node costs e^-|x|, an expm1 and a log1p (segremix__mf_vmath) and a square root. */
+static void segremix__mf_bag_jacobi_k(double z0, double kappa, double phibar, double xt, double L,
+                                      double *F, double *dF)
+{
+    double omk = 1.0 - kappa, kr = kappa / omk, xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0);
+    double e[36], em[32], lg[32], rh[32], J = 0.0, J1 = 0.0, W, exs, eml, q0, zl = z0 * L;
+    const double *s, *w;
+    int r = 0, n, i;
+    while (r < 6 && L > segremix__mf_gj_L[r]) r++;
+    n = segremix__mf_gj_n[r];
+    s = segremix__mf_gj_s + segremix__mf_gj_off[r];
+    w = segremix__mf_gj_w + segremix__mf_gj_off[r];
+    for (i = 0; i < n; i++) {
+        e[i] = -SEGREMIX_FABS(xt + L * s[i]);
+        em[i] = L * s[i];
+    }
+    e[n] = -SEGREMIX_FABS(xt);
+    e[n + 1] = -SEGREMIX_FABS(xb);
+    e[n + 2] = -L;
+    e[n + 3] = -segremix__min(xs, 600.0);
+    segremix__mf_vmath(0, n + 4, e); /* e^-|x| at the nodes, the ends, e^-L, e^-|x*| */
+    segremix__mf_vmath(1, n, em);    /* e^u - 1 */
+    /* q0 = omk e^x_t/(1 + omk e^x_t), from e^-|x_t| */
+    q0 = xt >= 0.0 ? omk / (e[n] + omk) : omk * e[n] / (1.0 + omk * e[n]);
+    for (i = 0; i < n; i++) lg[i] = q0 * em[i];
+    segremix__mf_vmath(2, n, lg); /* ln((1 + omk e^x)/(1 + omk e^x_t)) */
+    for (i = 0; i < n; i++) rh[i] = 1.0 + kr * (lg[i] / (L * s[i]));
+    segremix__mf_y32(n, rh, rh); /* rho^{3/2} */
+    exs = 1.0 / e[n + 3];
+    eml = L < 0.6931471805599453 ? -SEGREMIX_EXPM1(-L) : 1.0 - e[n + 2];
+    for (i = 0; i < n; i++) {
+        double x = xt + L * s[i], ex = e[i], q = 1.0 / (1.0 + ex);
+        double hp = x >= 0.0 ? 1.0 / (ex + omk) : ex / (1.0 + omk * ex);
+        double sw = (xs > 600.0 ? SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) : ex * exs) * (q * q);
+        J += w[i] * rh[i] * hp;
+        J1 += w[i] * rh[i] * sw;
+    }
+    W = eml / ((1.0 + e[n]) * (1.0 + e[n + 1])); /* int w~ dx */
+    *F = (5.0 / 3.0) * (phibar - zl * zl * SEGREMIX_SQRT(zl) * J);
+    *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - zl * SEGREMIX_SQRT(zl) * L * J1 / W);
+}
+
 /* ---- segremix_mean_flux with the asymmetric flux, 0 < kappa < 1 ----
    In the logit x = ln(phi/(1-phi)) the steady state G(phi) = c - zeta/z0 has
        G(x) = x + kr ln(1 + omk e^x),  kr = kappa/omk, omk = 1 - kappa,
@@ -5652,6 +5701,10 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
     if (kind == SEGREMIX_PROFILE_LINEAR && z0 < 1.0 &&
         segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF))
         return;
+    if (kind == SEGREMIX_PROFILE_BAGNOLD && dl <= 10.0) {
+        segremix__mf_bag_jacobi_k(z0, kappa, phibar, xt, dl, F, dF);
+        return;
+    }
     rule = segremix__mf1_rule(kind, dl);
     if (rule >= 0) {
         segremix__mf_one(kind, alpha, z0, kappa, xt, dl, rule, F, dF);

@@ -640,7 +640,8 @@ static void test_merged_panels(int full)
    Fermi-Dirac form (z0 0.004, 0.02) and in the closed-form side (z0 0.03, 0.06, 0.09); the
    points where the number of tail terms changes, X = 39/(K + 1); phibar up to 1 - 1e-15,
    where mu << 0; and the L = 1/z0 up to which each Gauss-Jacobi rule serves, phibar 1e-300
-   to 1 - 1e-12. */
+   to 1 - 1e-12, and with kappa = 0.3, 0.9, 0.99 (L = (1 - kappa phibar)/z0; against the
+   kappa reference, to merged_check's 1e-12 and 3e-11). */
 static double phibar_at(double z0, int upper, double want)
 {
     /* the phibar whose X = c/z0 (upper = 0) or mu = (1 - c)/z0 (upper = 1) is want */
@@ -706,6 +707,20 @@ static void test_bagnold_fd(int full)
             fd_check(z0, 1.0 - 1e-12, &ef, &ed, &used);
         }
     CHECK(used == 259 + 18 * (np - 1), "bagnold one variable: %d points", used);
+    { /* kappa > 0: the same rules in segremix__mf_kappa's logit, L = (1 - kappa phibar)/z0 */
+        const double kk[] = {0.3, 0.9, 0.99};
+        double ek = 0.0, edk = 0.0;
+        int q, uk = 0;
+        for (q = 0; q < 3; q++)
+            for (i = 0; i < 7; i++)
+                for (f = 0; f < 2; f++)
+                    for (j = 1; j < 10; j++) {
+                        double ph = (double)j / 10.0;
+                        merged_check(SEGREMIX_PROFILE_BAGNOLD, (1.0 - kk[q] * ph) / (gjl[i] * fac[f]), kk[q], ph,
+                                     &ek, &edk, &uk);
+                    }
+        if (full) printf("bagnold rule, kappa > 0: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", uk, ek, edk);
+    }
     if (full) printf("bagnold one variable: %d points, max |F - ref| = %.2e, max |dF - ref| = %.2e\n", used, ef, ed);
 }
 

@@ -741,8 +741,10 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    lies, for z0 < 1: closed form in dilogarithms, except where its terms would cancel (kappa
    near 1 in columns of nearly pure fines), which the panels take. Where the column is short
    in x (L = (1 - kappa phibar)/z0 <= 1 for LINEAR, <= 10 for BAGNOLD: z0 from about 0.1 up)
-   one Gauss-Legendre panel of 6 to 40 nodes spans it, with no split at the centre. D = 0, S = 0 and phibar = 0, 1 do not
-   depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place of z0).
+   one rule spans it, with no split at the centre (LINEAR: Gauss-Legendre, 6 to 40 nodes;
+   BAGNOLD: the Gauss-Jacobi rule of kappa = 0 in the logit, 8 to 32 nodes). D = 0, S = 0
+   and phibar = 0, 1 do not depend on kappa except dF at phibar = 1 (z0/(1 - kappa) in place
+   of z0).
    Accuracy (tests/test_meanflux.c, against independent long-double adaptive quadratures,
    z0 = 1e-7 .. 1e5 at 6 a decade x 22 phibar from 0 to 1, plus the limits): max error in F
    2.4e-15 (LINEAR), 3.9e-14 (BAGNOLD); in dF 7.4e-14 (LINEAR), 8.4e-13 (BAGNOLD); with
@@ -754,10 +756,10 @@ SEGREMIX_DEF int segremix_column_equilibrium(const segremix_params *p, int nz, d
    section 10): PLUG 8 ns; LINEAR 16-180 ns, at most 190 ns a call (z0 ~ 1); BAGNOLD 29-164
    ns, 272 ns at most (z0 ~ 0.06, c within 4.5 z0 of the base: the panels below it).
    kappa > 0: LINEAR 43-195 ns, at most 230-240 ns; BAGNOLD 85-212 ns where z0 < 1e-3 and
-   kappa <= 0.9 (the series), 238-247 ns from z0 = 1 up (one panel), 400-960 ns between and
-   up to 1.35 us a call (the split
-   panels: a log1p a node for its position, more panels below the centre when
-   kappa > 0.63), over the 300 ns aimed for.
+   kappa <= 0.9 (the series), about 220 ns from z0 = 1 up (the Gauss-Jacobi rule, which
+   serves (1 - kappa phibar)/z0 <= 10), 330-450 ns on average from 0.03 to 1 and 590-960 ns
+   from 1e-3 to 0.03, up to 1.3 us a call (the split panels: a log1p a node for its
+   position, more panels below the centre when kappa > 0.63), over the 300 ns aimed for.
    Thread-safe (pure function). */
 SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double phibar, int profile,
                                     double alpha, double *F, double *dF);
@@ -5512,7 +5514,7 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
     return 1;
 }
 
-/* ---- one Gauss panel over the whole column (z0 not small: any kappa, LINEAR, BAGNOLD) ----
+/* ---- one Gauss panel over the whole column (LINEAR, z0 not small: any kappa) ----
    In the logit x the column is [x_t, x_b], of length L = x_b - x_t = (1 - kappa phibar)/z0
    exactly, and with H'(x) = e^x/(1 + omk e^x) (H of the kappa section; kappa = 0: sigma)
        F  = z0 int g(zeta(x)) H'(x) dx,
@@ -5520,99 +5522,43 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
        1 - zeta(x) = z0 [(x - x_t) + kr ln((1 + omk e^x)/(1 + omk e^x_t))].
    Every singularity of these integrands lies at Im x = +-pi (the poles of sigma and of H' at
    x = 0 and at t* = -ln(omk), the branch points of the logarithm there), so a single
-   N-point Gauss-Legendre rule over [x_t, x_b] converges at a rate set by L alone; BAGNOLD's
-   (1 - zeta)^{3/2} is made smooth by x - x_t = L s^2 (the rule in s). N from L: the
-   measured need over phibar, kappa = 0 .. 0.99 for |F - ref| < 1e-14, |dF - ref| < 1e-12,
-   plus two nodes, rounded up to a tabulated rule (tests/test_meanflux.c checks the result
-   against its long-double references on both sides of every step of the table). One
-   exponential a node (kappa = 0: e^-|x|; kappa > 0: expm1 and a log1p, segremix__mf_vmath):
-   no e^x is formed that can overflow, and
-   sigma (1 - sigma) is scaled by e^{|x*|}, x* the point of the column nearest x = 0, so
-   that it stays finite and normal as phibar nears 0 or 1.
+   N-point Gauss-Legendre rule over [x_t, x_b] converges at a rate set by L alone. N from L:
+   the measured need over phibar, kappa = 0 .. 0.99 for |F - ref| < 1e-14,
+   |dF - ref| < 1e-12, plus two nodes, rounded up to a tabulated rule (tests/test_meanflux.c
+   checks the result against its long-double references on both sides of every step of the
+   table). One exponential a node (kappa = 0: e^-|x|; kappa > 0: expm1 and a log1p,
+   segremix__mf_vmath): no e^x is formed that can overflow, and sigma (1 - sigma) is scaled
+   by e^{|x*|}, x* the point of the column nearest x = 0, so that it stays finite and normal
+   as phibar nears 0 or 1. (BAGNOLD takes the Gauss-Jacobi rule of segremix__mf_bag_jacobi
+   and segremix__mf_bag_jacobi_k instead.)
    Gauss-Legendre on [0,1], the lower half of each rule (t_{N-1-i} = 1 - t_i, same weight): */
-/* N = 6, 8, 10, 12, 14, 16, 20, 24, 28, 32, 40 */
-static const unsigned char segremix__mf1_n[11] = {6, 8, 10, 12, 14, 16, 20, 24, 28, 32, 40};
-static const unsigned short segremix__mf1_off[11] = {0, 3, 7, 12, 18, 25, 33, 43, 55, 69, 85};
-static const double segremix__mf1_x[105] = {
+/* N = 6, 8, 10 */
+static const unsigned char segremix__mf1_n[3] = {6, 8, 10};
+static const unsigned short segremix__mf1_off[3] = {0, 3, 7};
+static const double segremix__mf1_x[12] = {
     0.033765242898423989, 0.16939530676686773, 0.38069040695840156, 0.019855071751231884,
     0.10166676129318664, 0.2372337950418355, 0.40828267875217511, 0.01304673574141414,
-    0.067468316655507746, 0.16029521585048781, 0.28330230293537639, 0.42556283050918442,
-    0.0092196828766403748, 0.047941371814762573, 0.11504866290284765, 0.20634102285669129,
-    0.31608425050090988, 0.43738329574426554, 0.0068580956515938308, 0.035782558168213241,
-    0.086399342465117504, 0.15635354759415726, 0.24237568182092295, 0.34044381553605513,
-    0.44597252564632817, 0.0052995325041750333, 0.02771248846338371, 0.067184398806084122,
-    0.12229779582249849, 0.19106187779867811, 0.27099161117138632, 0.35919822461037054,
-    0.45249374508118129, 0.0034357004074525377, 0.018014036361043106, 0.043882785874337048,
-    0.080441514088890595, 0.1268340467699246, 0.18197315963674249, 0.24456649902458646,
-    0.31314695564229023, 0.38610707442917747, 0.46173673943325133, 0.00240639000148932,
-    0.012635722014345251, 0.030862723998633622, 0.056792236497799485, 0.08999900701304854,
-    0.12993790421072282, 0.17595317403151223, 0.22728926430558022, 0.28310324618697741,
-    0.3424786601519183, 0.40444056626319186, 0.46797155356869719, 0.0017787512130227751,
-    0.0093484173145636229, 0.022870359685530903, 0.04218348680393396, 0.067053738712802471,
-    0.097179314541410419, 0.13219456099318411, 0.17167445298056752, 0.21513976409429914,
-    0.26206288752244089, 0.31187424195546065, 0.36396918618241098, 0.41771535893330963,
-    0.47246035505798284, 0.0013680690752592183, 0.0071942442273658326, 0.017618872206246784,
-    0.032546962031130153, 0.051839422116973941, 0.075316193133715015, 0.10275810201602879,
-    0.13390894062985517, 0.16847786653489241, 0.20614212137961885, 0.24655004553388529,
-    0.28932436193468231, 0.33406569885893617, 0.38035631887393145, 0.42776401920860174,
-    0.47584616715613082, 0.00088114514472039979, 0.0046368806502714967, 0.011370025008112869,
-    0.021041590393104173, 0.033593595860661733, 0.048950596515562848, 0.067020248393870246,
-    0.087693884583344164, 0.1108471742867403, 0.13634087240503645, 0.16402165769291022,
-    0.19372305516600988, 0.22526643745243591, 0.25846209915691065, 0.29311039781419751,
-    0.32900295458712076, 0.36592390749637316, 0.40365120964931445, 0.44195796466237242,
-    0.48061379124697456,
-};
-static const double segremix__mf1_w[105] = {
+    0.067468316655507746, 0.16029521585048781, 0.28330230293537639, 0.42556283050918442};
+static const double segremix__mf1_w[12] = {
     0.085662246189585178, 0.1803807865240693, 0.23395696728634552, 0.050614268145188129,
     0.11119051722668724, 0.15685332293894363, 0.181341891689181, 0.033335672154344069,
-    0.074725674575290293, 0.10954318125799102, 0.13463335965499817, 0.14776211235737644,
-    0.023587668193255914, 0.053469662997659213, 0.080039164271673111, 0.10158371336153296,
-    0.1167462682691774, 0.12457352290670139, 0.01755973016587593, 0.040079043579880104,
-    0.060759285343951593, 0.078601583579096773, 0.092769198738968911, 0.1025992318606478,
-    0.1076319267315789, 0.013576229705877048, 0.031126761969323947, 0.047579255841246393,
-    0.062314485627766938, 0.074797994408288368, 0.084578259697501268, 0.091301707522461792,
-    0.094725305227534251, 0.0088070035695760589, 0.020300714900193469, 0.031336024167054534,
-    0.041638370788352377, 0.050965059908620221, 0.059097265980759206, 0.065844319224588319,
-    0.071048054659191021, 0.074586493236301871, 0.076376693565362919, 0.0061706148999936001,
-    0.014265694314466832, 0.022138719408709904, 0.029649292457718392, 0.03667324070554015,
-    0.043095080765976637, 0.048809326052056942, 0.053722135057982817, 0.0577528340268628,
-    0.060835236463901696, 0.062918728173414151, 0.06396909767337608, 0.0045621412965472586,
-    0.01056605629638563, 0.016450713891152189, 0.022136467379502114, 0.027553672837858374,
-    0.032636461983499801, 0.037323107117284392, 0.041556708614450606, 0.045285872196516419,
-    0.048465328998964961, 0.051056483789030382, 0.05302788296142321, 0.054355596129147067,
-    0.055023506508237598, 0.0035093050047350482, 0.0081371973654528352, 0.012696032654631029,
-    0.017136931456510716, 0.021417949011113342, 0.025499029631188087, 0.029342046739267772,
-    0.032911111388180925, 0.036172897054424252, 0.039096947893535156, 0.041655962113473374,
-    0.043826046502201906, 0.045586939347881945, 0.046922199540402283, 0.04781936003963743,
-    0.048270044257363899, 0.0022606385492665955, 0.0052491422655764064, 0.0082105291909539448,
-    0.011122924597083479, 0.0139685034900117, 0.016730097641273922, 0.019391083987236008,
-    0.021935454092836634, 0.024347903817536116, 0.026613923491968412, 0.028719884549695776,
-    0.030653121246464469, 0.032402006728300521, 0.033956022907616949, 0.03530582369564339,
-    0.036443291197902031, 0.037361584528984131, 0.038055180950313121, 0.038519909082123986,
-    0.038752973989212403,
-};
+    0.074725674575290293, 0.10954318125799102, 0.13463335965499817, 0.14776211235737644};
 
-/* The rule for a column of length L in x, as an index into segremix__mf1_n (N = 6 .. 40),
-   or -1 where the panels of segremix__mfk_side cost less (measured, interleaved: BAGNOLD
-   beyond L = 10; LINEAR beyond L = 1, and LINEAR tries its closed form first below z0 = 1).
-   The table gives the largest L each rule serves. */
-static int segremix__mf1_rule(int kind, double L)
+/* LINEAR's rule for a column of length L in x, as an index into segremix__mf1_n (N = 6 .. 10),
+   or -1 beyond L = 1, where the panels of segremix__mfk_side cost less (measured,
+   interleaved; LINEAR tries its closed form first below z0 = 1). The table gives the largest
+   L each rule serves. */
+static int segremix__mf1_rule(double L)
 {
     static const double lin[3] = {0.1, 0.5, 1.0};
-    static const double bag[11] = {0.0, 0.01, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0};
     int i;
-    if (kind == SEGREMIX_PROFILE_LINEAR) {
-        for (i = 0; i < 3; i++)
-            if (L <= lin[i]) return i;
-    } else {
-        for (i = 0; i < 11; i++)
-            if (L <= bag[i]) return i;
-    }
+    for (i = 0; i < 3; i++)
+        if (L <= lin[i]) return i;
     return -1;
 }
 
-static void segremix__mf_one(int kind, double alpha, double z0, double kappa, double xt, double L,
-                             int rule, double *F, double *dF)
+static void segremix__mf_one(double alpha, double z0, double kappa, double xt, double L, int rule,
+                             double *F, double *dF)
 {
     int n = segremix__mf1_n[rule], h = n / 2, i;
     const double *tx = segremix__mf1_x + segremix__mf1_off[rule], *tw = segremix__mf1_w + segremix__mf1_off[rule];
@@ -5622,15 +5568,12 @@ static void segremix__mf_one(int kind, double alpha, double z0, double kappa, do
     /* |x*| and e^|x*|: x* = x_t when x_t > 0, x_b when x_b < 0, else 0 */
     double xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0), exs = SEGREMIX_EXP(segremix__min(xs, 600.0));
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, zl = z0 * L;
-    double tau[40], jw[40], e[40], lg[40];
-    int bag = kind == SEGREMIX_PROFILE_BAGNOLD;
-    /* the nodes in [0,1] (BAGNOLD: s, with tau = s^2) and their weights */
+    double tau[10], jw[10], e[10], lg[10];
+    /* the nodes in [0,1] and their weights */
     for (i = 0; i < h; i++) {
-        double u = tx[i], v = 1.0 - u, w = tw[i];
-        tau[i] = bag ? u * u : u;
-        tau[n - 1 - i] = bag ? v * v : v;
-        jw[i] = bag ? 2.0 * u * w : w;
-        jw[n - 1 - i] = bag ? 2.0 * v * w : w;
+        tau[i] = tx[i];
+        tau[n - 1 - i] = 1.0 - tx[i];
+        jw[i] = jw[n - 1 - i] = tw[i];
     }
     /* the exponentials and logarithms in passes of their own (segremix__mf_vmath) */
     if (kappa == 0.0) {
@@ -5659,7 +5602,7 @@ static void segremix__mf_one(int kind, double alpha, double z0, double kappa, do
             hp = x >= 0.0 ? 1.0 / (ex + omk) : ex / (1.0 + omk * ex);
         }
         y = segremix__min(1.0, y);
-        g = bag ? (5.0 / 3.0) * (1.0 - y * SEGREMIX_SQRT(y)) : alpha + 2.0 * (1.0 - alpha) * (1.0 - y);
+        g = alpha + 2.0 * (1.0 - alpha) * (1.0 - y);
         sw = (xs > 600.0 ? SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) : ex * exs) * (q * q);
         s0 += jw[i] * g * hp;
         s1 += jw[i] * g * sw;
@@ -5705,9 +5648,9 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
         segremix__mf_bag_jacobi_k(z0, kappa, phibar, xt, dl, F, dF);
         return;
     }
-    rule = segremix__mf1_rule(kind, dl);
+    rule = kind == SEGREMIX_PROFILE_LINEAR ? segremix__mf1_rule(dl) : -1;
     if (rule >= 0) {
-        segremix__mf_one(kind, alpha, z0, kappa, xt, dl, rule, F, dF);
+        segremix__mf_one(alpha, z0, kappa, xt, dl, rule, F, dF);
         return;
     }
     if (xb <= 0.0) {
@@ -5827,9 +5770,9 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
                 return SEGREMIX_OK;
             }
             /* LINEAR, a column short in x: one panel (x_t = dL - b, L = 1/z0) */
-            rule = segremix__mf1_rule(profile, 1.0 / z0);
-            if (rule >= 0 && profile == SEGREMIX_PROFILE_LINEAR) {
-                segremix__mf_one(profile, alpha, z0, 0.0, dL - b, 1.0 / z0, rule, &f, &df);
+            rule = profile == SEGREMIX_PROFILE_LINEAR ? segremix__mf1_rule(1.0 / z0) : -1;
+            if (rule >= 0) {
+                segremix__mf_one(alpha, z0, 0.0, dL - b, 1.0 / z0, rule, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
                 return SEGREMIX_OK;

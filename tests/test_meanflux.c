@@ -526,7 +526,8 @@ static void test_kappa_somm(int full)
    smaller rule serves the longest column it is meant for), against kreference (reference
    at kappa = 0), to 1e-13 in F
    and 1e-11 in dF: ten times the errors the table was made for (1e-14, 1e-12, with two nodes
-   to spare). */
+   to spare). Since stop 17 that panel is LINEAR's only; BAGNOLD's points, kept, now test the
+   Gauss-Jacobi rule (segremix__mf_bag_jacobi, _k) at the old table's steps. */
 static void test_single_panel(int full)
 {
     static const double bag[] = {0.01, 0.2, 0.5, 1.0, 2.0, 3.0, 5.0, 6.0, 7.0, 10.0}, lin[] = {0.1, 0.5, 1.0};

@@ -4853,7 +4853,7 @@ static void segremix__mf_bag_fd(double z0, double phibar, double mu, double X, d
      int_0^1 y^{3/2} phi dy = sum W_i phi(x_i),  int_0^1 y^{3/2} w~ dy = sum W_i w~(x_i),
    w~ = e^{|x*|} phi (1 - phi) (x* the point of the column nearest x = 0, as segremix__mf_one),
    and int_0^1 w~ dy = z0 (1 - e^-L)/((1 + e^-|x_t|)(1 + e^-|x_b|)) in closed form: one
-   exponential a node, no square root. Every singularity of phi lies at Im x = +-pi, so N
+   exponential a node, no square root (the same function serves kappa > 0, below). Every singularity of phi lies at Im x = +-pi, so N
    follows L: the rules N = 8 .. 32 (nodes s and weights W, from the Jacobi matrix at 40
    digits, exact for degree 2N - 1). Each serves L up to segremix__mf_gj_L: the largest L,
    of those tried (0.01, 0.1, 0.5, 1, 1.5, 2, 2.5, ..., 4, 5, 6, ..., 12), at which F and dF
@@ -4936,10 +4936,20 @@ static const double segremix__mf_gj_w[140] = {
     0.0257159739058669, 0.024090475792774634, 0.021838179789310446, 0.01899941254039943,
     0.01563753571912157, 0.01183685124900261, 0.007699778667495421, 0.00334805237791188};
 
-static void segremix__mf_bag_jacobi(double z0, double phibar, double xt, double *F, double *dF)
+/* With 0 <= kappa < 1 (kappa > 0: segremix__mf_kappa's logit, x_b - x_t = L =
+   (1 - kappa phibar)/z0 <= 10). With u = x - x_t, y = z0 u rho(u),
+   rho = 1 + kr ln((1 + omk e^x)/(1 + omk e^{x_t}))/u >= 1 (1 at kappa = 0; smooth: its
+   singularities, those of the logarithm, lie at Im x = +-pi as sigma's do), phi dzeta =
+   z0 H'(x) dx with H' = e^x/(1 + omk e^x), and f(phi) dzeta = z0 sigma (1 - sigma) dx:
+     int_0^1 y^{3/2} phi dzeta = (z0 L)^{5/2} sum W_i rho_i^{3/2} H'(x_i),
+     int y^{3/2} f dzeta / int f dzeta = (z0 L)^{3/2} L sum W_i rho_i^{3/2} w~(x_i) / int w~ dx.
+   kappa > 0 adds an expm1, a log1p and a square root a node (segremix__mf_vmath). */
+/* (inline: at kappa = 0 the call site's constant folds the kappa > 0 passes away) */
+SEGREMIX__INLINE void segremix__mf_bag_jacobi(double z0, double kappa, double phibar, double xt, double L,
+                                              double *F, double *dF)
 {
-    double L = 1.0 / z0, xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0);
-    double e[36], J = 0.0, J1 = 0.0, W, exs, eml;
+    double omk = 1.0 - kappa, kr = kappa / omk, xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0);
+    double e[36], em[32], rh[32], J = 0.0, J1 = 0.0, W, exs, eml, zl = z0 * L;
     const double *s, *w;
     int r = 0, n, i;
     while (r < 6 && L > segremix__mf_gj_L[r]) r++;
@@ -4952,71 +4962,38 @@ static void segremix__mf_bag_jacobi(double z0, double phibar, double xt, double 
     e[n + 2] = -L;
     e[n + 3] = -segremix__min(xs, 600.0);
     segremix__mf_vmath(0, n + 4, e); /* e^-|x| at the nodes, the ends, e^-L, e^-|x*| */
+    if (kappa > 0.0) {
+        /* q0 = omk e^x_t/(1 + omk e^x_t), from e^-|x_t| */
+        double q0 = xt >= 0.0 ? omk / (e[n] + omk) : omk * e[n] / (1.0 + omk * e[n]);
+        for (i = 0; i < n; i++) em[i] = L * s[i];
+        segremix__mf_vmath(1, n, em); /* e^u - 1 */
+        for (i = 0; i < n; i++) rh[i] = q0 * em[i];
+        segremix__mf_vmath(2, n, rh); /* ln((1 + omk e^x)/(1 + omk e^x_t)) */
+        for (i = 0; i < n; i++) rh[i] = 1.0 + kr * (rh[i] / (L * s[i]));
+        segremix__mf_y32(n, rh, rh); /* rho^{3/2} */
+    } else
+        for (i = 0; i < n; i++) rh[i] = 1.0;
     exs = 1.0 / e[n + 3];
     eml = L < 0.6931471805599453 ? -SEGREMIX_EXPM1(-L) : 1.0 - e[n + 2];
     if (xs <= 600.0)
         for (i = 0; i < n; i++) {
-            double q = 1.0 / (1.0 + e[i]);
-            J += w[i] * (xt + L * s[i] >= 0.0 ? q : e[i] * q);
-            J1 += w[i] * (e[i] * exs) * (q * q);
+            double ex = e[i], q = 1.0 / (1.0 + ex), hp;
+            if (kappa > 0.0) hp = xt + L * s[i] >= 0.0 ? 1.0 / (ex + omk) : ex / (1.0 + omk * ex);
+            else hp = xt + L * s[i] >= 0.0 ? q : ex * q; /* sigma: no second divide */
+            J += w[i] * rh[i] * hp;
+            J1 += w[i] * rh[i] * ((ex * exs) * (q * q));
         }
     else /* e^-|x| may underflow where the scaled weight does not */
         for (i = 0; i < n; i++) {
-            double x = xt + L * s[i], q = 1.0 / (1.0 + e[i]);
-            J += w[i] * (x >= 0.0 ? q : e[i] * q);
-            J1 += w[i] * SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) * (q * q);
+            double x = xt + L * s[i], ex = e[i], q = 1.0 / (1.0 + ex), hp;
+            if (kappa > 0.0) hp = x >= 0.0 ? 1.0 / (ex + omk) : ex / (1.0 + omk * ex);
+            else hp = x >= 0.0 ? q : ex * q;
+            J += w[i] * rh[i] * hp;
+            J1 += w[i] * rh[i] * (SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) * (q * q));
         }
-    W = z0 * eml / ((1.0 + e[n]) * (1.0 + e[n + 1]));
-    *F = (5.0 / 3.0) * (phibar - J);
-    *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - J1 / W); /* as segremix__mf_bag_fd */
-}
-
-/* The same rule with 0 < kappa < 1 (segremix__mf_kappa's logit x, x_b - x_t = L =
-   (1 - kappa phibar)/z0 <= 10). With u = x - x_t, y = z0 u rho(u),
-   rho = 1 + kr ln((1 + omk e^x)/(1 + omk e^{x_t}))/u >= 1 (smooth: its singularities, those
-   of the logarithm, lie at Im x = +-pi as sigma's do), phi dzeta = z0 H'(x) dx with
-   H' = e^x/(1 + omk e^x), and f(phi) dzeta = z0 sigma (1 - sigma) dx:
-     int_0^1 y^{3/2} phi dzeta = (z0 L)^{5/2} sum W_i rho_i^{3/2} H'(x_i),
-     int y^{3/2} f dzeta / int f dzeta = (z0 L)^{3/2} L sum W_i rho_i^{3/2} w~(x_i) / int w~ dx.
-   A node costs e^-|x|, an expm1 and a log1p (segremix__mf_vmath) and a square root. */
-static void segremix__mf_bag_jacobi_k(double z0, double kappa, double phibar, double xt, double L,
-                                      double *F, double *dF)
-{
-    double omk = 1.0 - kappa, kr = kappa / omk, xb = xt + L, xs = xt > 0.0 ? xt : (xb < 0.0 ? -xb : 0.0);
-    double e[36], em[32], lg[32], rh[32], J = 0.0, J1 = 0.0, W, exs, eml, q0, zl = z0 * L;
-    const double *s, *w;
-    int r = 0, n, i;
-    while (r < 6 && L > segremix__mf_gj_L[r]) r++;
-    n = segremix__mf_gj_n[r];
-    s = segremix__mf_gj_s + segremix__mf_gj_off[r];
-    w = segremix__mf_gj_w + segremix__mf_gj_off[r];
-    for (i = 0; i < n; i++) {
-        e[i] = -SEGREMIX_FABS(xt + L * s[i]);
-        em[i] = L * s[i];
-    }
-    e[n] = -SEGREMIX_FABS(xt);
-    e[n + 1] = -SEGREMIX_FABS(xb);
-    e[n + 2] = -L;
-    e[n + 3] = -segremix__min(xs, 600.0);
-    segremix__mf_vmath(0, n + 4, e); /* e^-|x| at the nodes, the ends, e^-L, e^-|x*| */
-    segremix__mf_vmath(1, n, em);    /* e^u - 1 */
-    /* q0 = omk e^x_t/(1 + omk e^x_t), from e^-|x_t| */
-    q0 = xt >= 0.0 ? omk / (e[n] + omk) : omk * e[n] / (1.0 + omk * e[n]);
-    for (i = 0; i < n; i++) lg[i] = q0 * em[i];
-    segremix__mf_vmath(2, n, lg); /* ln((1 + omk e^x)/(1 + omk e^x_t)) */
-    for (i = 0; i < n; i++) rh[i] = 1.0 + kr * (lg[i] / (L * s[i]));
-    segremix__mf_y32(n, rh, rh); /* rho^{3/2} */
-    exs = 1.0 / e[n + 3];
-    eml = L < 0.6931471805599453 ? -SEGREMIX_EXPM1(-L) : 1.0 - e[n + 2];
-    for (i = 0; i < n; i++) {
-        double x = xt + L * s[i], ex = e[i], q = 1.0 / (1.0 + ex);
-        double hp = x >= 0.0 ? 1.0 / (ex + omk) : ex / (1.0 + omk * ex);
-        double sw = (xs > 600.0 ? SEGREMIX_EXP(xs - SEGREMIX_FABS(x)) : ex * exs) * (q * q);
-        J += w[i] * rh[i] * hp;
-        J1 += w[i] * rh[i] * sw;
-    }
     W = eml / ((1.0 + e[n]) * (1.0 + e[n + 1])); /* int w~ dx */
     *F = (5.0 / 3.0) * (phibar - zl * zl * SEGREMIX_SQRT(zl) * J);
+    /* near the base dF -> 0 and 1 - f is round-off: kept >= 0, as segremix__mf_bag_fd */
     *dF = (5.0 / 3.0) * segremix__max(0.0, 1.0 - zl * SEGREMIX_SQRT(zl) * L * J1 / W);
 }
 
@@ -5530,7 +5507,7 @@ static int segremix__mf_somm_k(int kind, double alpha, double z0, double kappa, 
    segremix__mf_vmath): no e^x is formed that can overflow, and sigma (1 - sigma) is scaled
    by e^{|x*|}, x* the point of the column nearest x = 0, so that it stays finite and normal
    as phibar nears 0 or 1. (BAGNOLD takes the Gauss-Jacobi rule of segremix__mf_bag_jacobi
-   and segremix__mf_bag_jacobi_k instead.)
+   instead.)
    Gauss-Legendre on [0,1], the lower half of each rule (t_{N-1-i} = 1 - t_i, same weight): */
 /* N = 6, 8, 10 */
 static const unsigned char segremix__mf1_n[3] = {6, 8, 10};
@@ -5645,7 +5622,7 @@ static void segremix__mf_kappa(int kind, double alpha, double z0, double kappa, 
         segremix__mf_linear_k(alpha, z0, kappa, phibar, xb, xt, tstar, F, dF))
         return;
     if (kind == SEGREMIX_PROFILE_BAGNOLD && dl <= 10.0) {
-        segremix__mf_bag_jacobi_k(z0, kappa, phibar, xt, dl, F, dF);
+        segremix__mf_bag_jacobi(z0, kappa, phibar, xt, dl, F, dF);
         return;
     }
     rule = kind == SEGREMIX_PROFILE_LINEAR ? segremix__mf1_rule(dl) : -1;
@@ -5755,7 +5732,7 @@ SEGREMIX_DEF int segremix_mean_flux(const segremix_params *p, double h, double p
             if (profile == SEGREMIX_PROFILE_BAGNOLD && z0 >= 0.1) {
                 /* (L <= 10: N <= 32; its cost does not depend on phibar, where the forms
                    below cost up to 1.3x more at z0 = 0.1 .. 0.14, measured interleaved) */
-                segremix__mf_bag_jacobi(z0, phibar, dL - b, &f, &df);
+                segremix__mf_bag_jacobi(z0, 0.0, phibar, dL - b, 1.0 / z0, &f, &df);
                 *F = segremix__min(1.0, segremix__max(0.0, f));
                 if (dF) *dF = df;
                 return SEGREMIX_OK;

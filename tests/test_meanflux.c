@@ -579,23 +579,31 @@ static double centre_c(double z0, double phibar)
     return phibar + z0 * (log(-expm1(-a)) - log(-expm1(-b)));
 }
 
-static void merged_check(int kind, double z0, double kap, double phibar, double *ef, double *ed, int *used)
+/* F and dF at one point against the reference of its kappa, to tf in F and td in dF; the
+   largest errors seen go to ef, ed, and used counts the points */
+static void ref_check(const char *what, int kind, double z0, double kap, double phibar, double tf, double td,
+                      double *ef, double *ed, int *used)
 {
     double F = -1.0, dF = -1.0;
     ld Fr, dFr, me;
     if (kap > 0.0) {
-        CHECK(callk(kind, 0.3, z0, kap, phibar, &F, &dF) == SEGREMIX_OK, "merged panel rc");
+        CHECK(callk(kind, 0.3, z0, kap, phibar, &F, &dF) == SEGREMIX_OK, "%s rc", what);
         kreference(kind, 0.3, z0, kap, phibar, &Fr, &dFr, &me);
     } else {
-        CHECK(call(kind, 0.3, z0, phibar, &F, &dF) == SEGREMIX_OK, "merged panel rc");
+        CHECK(call(kind, 0.3, z0, phibar, &F, &dF) == SEGREMIX_OK, "%s rc", what);
         reference(kind, 0.3, z0, phibar, &Fr, &dFr);
     }
     (*used)++;
     if (fabs((double)((ld)F - Fr)) > *ef) *ef = fabs((double)((ld)F - Fr));
     if (fabs((double)((ld)dF - dFr)) > *ed) *ed = fabs((double)((ld)dF - dFr));
-    CHECK(fabs((double)((ld)F - Fr)) <= 1e-12 && fabs((double)((ld)dF - dFr)) <= 3e-11,
-          "kappa %g merged panels z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
-          kap, z0, phibar, F, Fr, dF, dFr);
+    CHECK(fabs((double)((ld)F - Fr)) <= tf && fabs((double)((ld)dF - dFr)) <= td,
+          "kappa %g %s z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
+          kap, what, z0, phibar, F, Fr, dF, dFr);
+}
+
+static void merged_check(int kind, double z0, double kap, double phibar, double *ef, double *ed, int *used)
+{
+    ref_check("merged panels", kind, z0, kap, phibar, 1e-12, 3e-11, ef, ed, used);
 }
 
 static void test_merged_panels(int full)
@@ -660,17 +668,8 @@ static double phibar_at(double z0, int upper, double want)
 
 static void fd_check(double z0, double phibar, double *ef, double *ed, int *used)
 {
-    double F = -1.0, dF = -1.0;
-    ld Fr, dFr;
     if (!(phibar > 0.0 && phibar < 1.0)) return;
-    CHECK(call(SEGREMIX_PROFILE_BAGNOLD, 0.0, z0, phibar, &F, &dF) == SEGREMIX_OK, "fd rc");
-    reference(SEGREMIX_PROFILE_BAGNOLD, 0.0, z0, phibar, &Fr, &dFr);
-    (*used)++;
-    if (fabs((double)((ld)F - Fr)) > *ef) *ef = fabs((double)((ld)F - Fr));
-    if (fabs((double)((ld)dF - dFr)) > *ed) *ed = fabs((double)((ld)dF - dFr));
-    CHECK(fabs((double)((ld)F - Fr)) <= 2e-13 && fabs((double)((ld)dF - dFr)) <= 1e-11,
-          "bagnold one variable z0=%.17g phibar=%.17g F=%.17g ref=%.17Lg dF=%.17g ref=%.17Lg",
-          z0, phibar, F, Fr, dF, dFr);
+    ref_check("bagnold one variable", SEGREMIX_PROFILE_BAGNOLD, z0, 0.0, phibar, 2e-13, 1e-11, ef, ed, used);
 }
 
 static void test_bagnold_fd(int full)
